@@ -1,0 +1,45 @@
+#pragma once
+// Shared plumbing of perrt's subcommands: the command table, option parsing, exit codes.
+
+#include <boost/program_options.hpp>
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace perrt {
+
+/// Exit codes of every subcommand.
+enum ExitCode : int {
+  kOk = 0,
+  kInputError = 1,  ///< A file, value or runtime condition the program cannot work with.
+  kUsageError = 2,  ///< Unknown option, missing argument, bad number on the command line.
+};
+
+/// One subcommand: its name, a one-line summary, and its entry point, which gets the
+/// arguments after the subcommand's name.
+struct Command {
+  std::string name;
+  std::string summary;
+  std::function<int(const std::vector<std::string>& args)> run;
+};
+
+/// Thrown for a command-line mistake; main prints it with the subcommand's usage hint.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses `args` against `options` (with --help added) and `positional`. Returns false
+/// when --help was given (the help text has been printed on `out`).
+/// \throws UsageError on unknown options, missing values or values that do not parse.
+bool parseOptions(const std::string& command, const std::string& synopsis,
+                  boost::program_options::options_description options,
+                  const boost::program_options::positional_options_description& positional,
+                  const std::vector<std::string>& args, boost::program_options::variables_map& vm,
+                  std::ostream& out);
+
+// The subcommands, one file each.
+int runSurf(const std::vector<std::string>& args);
+
+}  // namespace perrt

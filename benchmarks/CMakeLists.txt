@@ -1,0 +1,12 @@
+# Google Benchmark programs (not tests): run them by hand, see docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+
+# pe_rrtstar_add_benchmark(NAME src... [LIBS lib...])
+function(pe_rrtstar_add_benchmark name)
+  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${B_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE pe_rrtstar::core benchmark::benchmark ${B_LIBS})
+  pe_rrtstar_set_warnings(${name})
+endfunction()
+
+pe_rrtstar_add_benchmark(bench_surf_plane surf_plane_benchmark.cpp LIBS pe_rrtstar_pcl)

@@ -1,0 +1,82 @@
+#pragma once
+/// \file
+/// A uniform 2D grid over points in a local frame, answering vertical-cylinder queries.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pe_rrtstar {
+
+/// Stores 3D points sorted by the 2D grid cell (x, y) they fall in, in one contiguous
+/// array, so that "all points within radius r of (x, y)" visits one contiguous span of
+/// memory per grid row. Build is O(n) (counting sort); a query costs the cells it
+/// overlaps. Coordinates are metres in the map's local (re-centred) frame, as float.
+class GridIndex2D {
+ public:
+  using Point = Eigen::Vector3f;
+
+  GridIndex2D() = default;
+
+  /// Builds the index over `points` with square cells of `cell_size` metres; cell_size <= 0
+  /// chooses it from the density so that a cell holds about 16 points on average.
+  GridIndex2D(std::vector<Point> points, double cell_size);
+
+  std::size_t size() const { return points_.size(); }
+  bool empty() const { return points_.empty(); }
+  double cellSize() const { return cell_size_; }
+
+  /// Points in the index's order (sorted by cell).
+  const std::vector<Point>& points() const { return points_; }
+
+  /// Lower-left and upper-right corner of the points' 2D bounding box (local frame).
+  const Eigen::Vector2f& lower() const { return lower_; }
+  const Eigen::Vector2f& upper() const { return upper_; }
+
+  /// Calls f(const Point&) for every point with (px−x)² + (py−y)² <= r².
+  template <class F>
+  void forEachInRadius(float x, float y, float r, F&& f) const;
+
+  /// Appends every point within radius r of (x, y) to `out` (which is not cleared).
+  void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
+
+ private:
+  // Cell coordinate, clamped to [-1, n] so that far-away queries cannot overflow.
+  static std::int64_t cellCoordinate(float offset, float inv_cell, std::int64_t n);
+  std::int64_t cellX(float x) const { return cellCoordinate(x - lower_.x(), inv_cell_, nx_); }
+  std::int64_t cellY(float y) const { return cellCoordinate(y - lower_.y(), inv_cell_, ny_); }
+
+  std::vector<Point> points_;
+  std::vector<std::uint32_t> cell_start_;  // size nx*ny+1, prefix sums of counts
+  Eigen::Vector2f lower_ = Eigen::Vector2f::Zero();
+  Eigen::Vector2f upper_ = Eigen::Vector2f::Zero();
+  double cell_size_ = 1.0;
+  float inv_cell_ = 1.0f;
+  std::int64_t nx_ = 0;
+  std::int64_t ny_ = 0;
+};
+
+template <class F>
+void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
+  if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
+  const std::int64_t x0 = cellX(x - r), x1 = cellX(x + r);
+  const std::int64_t y0 = cellY(y - r), y1 = cellY(y + r);
+  if (x1 < 0 || y1 < 0 || x0 >= nx_ || y0 >= ny_) return;
+  const float r2 = r * r;
+  for (std::int64_t cy = std::max<std::int64_t>(y0, 0); cy <= std::min(y1, ny_ - 1); ++cy) {
+    const std::int64_t row = cy * nx_;
+    const std::uint32_t begin = cell_start_[row + std::max<std::int64_t>(x0, 0)];
+    const std::uint32_t end = cell_start_[row + std::min(x1, nx_ - 1) + 1];
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const Point& p = points_[i];
+      const float dx = p.x() - x, dy = p.y() - y;
+      if (dx * dx + dy * dy <= r2) f(p);
+    }
+  }
+}
+
+}  // namespace pe_rrtstar

@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The Surf-Plane (paper IV-C.2): a robust plane fitted to the map points around a location.
+
+#include "pe_rrtstar/map/point_cloud_map.h"
+#include "pe_rrtstar/plane/orientation.h"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pe_rrtstar {
+
+/// Parameters of the Surf-Plane fit. Defaults suit a ground robot's map at 2 cm resolution;
+/// airborne data (~1 pt/m²) needs a radius and threshold of metres.
+struct SurfPlaneOptions {
+  double radius = 0.15;            ///< Radius of the vertical cylinder of points, metres (paper: 0.15).
+  std::size_t min_points = 10;     ///< Fewer points than this in the cylinder: no surface. At least 3.
+  double inlier_threshold = 0.02;  ///< RANSAC inlier distance to the plane, metres (one map cell).
+  double max_tilt = 1.0471975511965976;  ///< Candidate planes steeper than this are not ground, rad (60°).
+  std::size_t max_iterations = 100;      ///< Upper bound on RANSAC iterations.
+  double confidence = 0.99;        ///< Stop once an all-inlier sample was drawn with this probability.
+  double kappa_roll = 1.0;         ///< κ_r: σ²_roll = κ_r Σ[n·(p_k−c)]²/(K−1), rad²/m².
+  double kappa_pitch = 1.0;        ///< κ_p: likewise for pitch, rad²/m².
+  std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
+
+  /// \throws InputError naming the first invalid field and its value.
+  void validate() const;
+};
+
+/// Why a fit has no surface.
+enum class SurfPlaneStatus {
+  kOk,           ///< A plane was fitted.
+  kTooFewPoints, ///< Fewer than min_points points in the cylinder.
+  kDegenerate,   ///< The points do not span a plane (colinear, or every candidate too steep).
+};
+
+/// The Surf-Plane at a location: the top of whatever the map shows there (the ground, or
+/// the top of the vegetation). Heights and centre are in the frame of the points given.
+struct SurfPlane {
+  SurfPlaneStatus status = SurfPlaneStatus::kTooFewPoints;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< (x, y, plane height at (x, y)), metres.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Upward unit normal.
+  double roll = 0.0;       ///< rad, REP-103 at yaw 0 (see orientation.h).
+  double pitch = 0.0;      ///< rad.
+  double var_z = 0.0;      ///< σ²_z: mean squared vertical residual to the plane, m².
+  double var_roll = 0.0;   ///< σ²_roll, rad².
+  double var_pitch = 0.0;  ///< σ²_pitch, rad².
+  std::size_t points = 0;  ///< K: points in the cylinder.
+  std::size_t inliers = 0; ///< Points within inlier_threshold of the final plane.
+
+  bool valid() const { return status == SurfPlaneStatus::kOk; }
+  double z() const { return center.z(); }
+};
+
+/// Fits the Surf-Plane to `points` (any frame, metres) around (x, y).
+///
+/// RANSAC over 3-point samples (iterations adapted to the inlier ratio, steep candidates
+/// rejected), then least-squares refinement on the inliers, so a trunk or a stone in the
+/// cylinder does not tilt the plane. The normal points up. Variances, over all K points:
+///   σ²_z = Σ_k (z_k − z_plane(x_k, y_k))² / (K−1),
+///   σ²_roll = κ_r Σ_k [n·(p_k − c)]² / (K−1), σ²_pitch likewise with κ_p.
+/// The paper writes z_Surf (the centre height) in σ²_z; we use the plane's height at each
+/// point, so that σ²_z measures roughness, not the slope already counted by τ.
+/// Deterministic for a given `seed`.
+SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
+                       const SurfPlaneOptions& options, std::uint64_t seed);
+
+/// Fits Surf-Planes on a map. Thread-safe: fit() is const and keeps no state.
+class SurfPlaneFitter {
+ public:
+  /// \throws InputError if the options are invalid. The map must outlive the fitter.
+  SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options);
+
+  /// The Surf-Plane at input-frame (x, y); the result is in the input frame. The RANSAC
+  /// seed is mixed from options.seed and (x, y), so the same query gives the same plane in
+  /// any order and on any thread.
+  SurfPlane fit(double x, double y) const;
+
+  /// As fit(x, y), reusing `scratch` for the queried points (no allocation once warm).
+  SurfPlane fit(double x, double y, std::vector<Eigen::Vector3f>& scratch) const;
+
+  const SurfPlaneOptions& options() const { return options_; }
+  const PointCloudMap& map() const { return map_; }
+
+ private:
+  const PointCloudMap& map_;
+  SurfPlaneOptions options_;
+};
+
+}  // namespace pe_rrtstar

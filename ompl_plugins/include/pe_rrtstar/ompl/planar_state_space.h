@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// The planning space of PE-RRT*: 2D positions (x, y) over a point-cloud map.
+
+#include "pe_rrtstar/map/point_cloud_map.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <memory>
+
+namespace pe_rrtstar::ompl_layer {
+
+/// A 2D RealVectorStateSpace (x, y, metres, input frame) bounded by the map's 2D bounding
+/// box shrunk by `margin` metres on every side (so that a plane of that radius around any
+/// sampled state still lies inside the map).
+/// \throws InputError if the map is empty or the margin leaves no area.
+std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const PointCloudMap& map,
+                                                                       double margin);
+
+}  // namespace pe_rrtstar::ompl_layer

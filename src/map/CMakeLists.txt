@@ -1,0 +1,6 @@
+target_sources(pe_rrtstar_core PRIVATE
+  grid_index_2d.cpp
+  cloud_file_reader.cpp
+  cloud_header_check.cpp
+  cloud_file_writer.cpp
+  point_cloud_map.cpp)

@@ -1,0 +1,74 @@
+#include "pe_rrtstar/map/grid_index_2d.h"
+
+#include "pe_rrtstar/common/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pe_rrtstar {
+namespace {
+
+constexpr double kTargetPointsPerCell = 16.0;
+// Bounds the grid's memory (4 bytes a cell) on sparse or elongated clouds.
+constexpr double kMaxCellsPerPoint = 4.0;
+constexpr double kMaxCells = 1 << 26;
+
+double chooseCellSize(std::size_t n, double width, double height, double requested) {
+  const double area = std::max(width, 1e-3) * std::max(height, 1e-3);
+  double cell = requested > 0.0 ? requested : std::sqrt(area * kTargetPointsPerCell / std::max<std::size_t>(n, 1));
+  // Never more cells than the memory bound allows, whatever was requested.
+  const double max_cells = std::min(kMaxCells, kMaxCellsPerPoint * static_cast<double>(n) + 1.0);
+  const double min_cell = std::sqrt(area / max_cells);
+  return std::max({cell, min_cell, 1e-4});
+}
+
+}  // namespace
+
+GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
+  if (!(cell_size == cell_size)) throw InputError("GridIndex2D: cell size is NaN");
+  if (points.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw InputError("GridIndex2D: " + std::to_string(points.size()) + " points exceed the index limit of 2^32-1");
+  if (points.empty()) return;
+
+  lower_ = points.front().head<2>();
+  upper_ = lower_;
+  for (const Point& p : points) {
+    lower_ = lower_.cwiseMin(p.head<2>());
+    upper_ = upper_.cwiseMax(p.head<2>());
+  }
+  const double width = static_cast<double>(upper_.x()) - lower_.x();
+  const double height = static_cast<double>(upper_.y()) - lower_.y();
+  cell_size_ = chooseCellSize(points.size(), width, height, cell_size);
+  inv_cell_ = static_cast<float>(1.0 / cell_size_);
+  nx_ = static_cast<std::int64_t>(std::floor(width / cell_size_)) + 1;
+  ny_ = static_cast<std::int64_t>(std::floor(height / cell_size_)) + 1;
+
+  // Counting sort by cell: count, prefix-sum, scatter.
+  std::vector<std::uint32_t> cell_of(points.size());
+  cell_start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::int64_t c = std::clamp<std::int64_t>(cellY(points[i].y()), 0, ny_ - 1) * nx_ +
+                           std::clamp<std::int64_t>(cellX(points[i].x()), 0, nx_ - 1);
+    cell_of[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[static_cast<std::size_t>(c) + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
+  points_.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points_[cursor[cell_of[i]]++] = points[i];
+}
+
+std::int64_t GridIndex2D::cellCoordinate(float offset, float inv_cell, std::int64_t n) {
+  const double c = std::floor(static_cast<double>(offset) * inv_cell);
+  if (c < -1.0) return -1;
+  if (c > static_cast<double>(n)) return n;
+  return static_cast<std::int64_t>(c);
+}
+
+void GridIndex2D::radiusQuery(float x, float y, float r, std::vector<Point>& out) const {
+  forEachInRadius(x, y, r, [&out](const Point& p) { out.push_back(p); });
+}
+
+}  // namespace pe_rrtstar

@@ -1,0 +1,3 @@
+target_sources(pe_rrtstar_core PRIVATE
+  orientation.cpp
+  surf_plane.cpp)

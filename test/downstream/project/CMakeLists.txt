@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(pe_rrtstar_downstream LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(pe_rrtstar 0.1 REQUIRED)
+add_executable(downstream_demo main.cpp)
+target_link_libraries(downstream_demo PRIVATE pe_rrtstar::ompl)

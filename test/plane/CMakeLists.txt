@@ -1,0 +1,1 @@
+pe_rrtstar_add_test(test_plane orientation_test.cpp surf_plane_test.cpp)

@@ -1,0 +1,177 @@
+#include "pe_rrtstar/plane/surf_plane.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pe_rrtstar {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Expected roll/pitch of z = z0 + gx·x + gy·y: its upward normal is (−gx, −gy, 1).
+RollPitch expectedOrientation(double gx, double gy) { return rollPitchFromNormal({-gx, -gy, 1.0}); }
+
+SurfPlane fitAt(const std::vector<Eigen::Vector3d>& pts, double x, double y, const SurfPlaneOptions& o = {}) {
+  const auto map = PointCloudMap::fromPoints(pts);
+  return SurfPlaneFitter(map, o).fit(x, y);
+}
+
+TEST(SurfPlane, NoiseFreeTiltedPlanesAreExact) {
+  for (double gx : {0.0, 0.2, -0.45, 0.577}) {
+    for (double gy : {0.0, -0.3, 0.5}) {
+      const double cx = 3.01, cy = -2.02;
+      const auto pts = test::tiltedPlane(cx, cy, 0.5, 0.02, 1.5, gx, gy);
+      const SurfPlane p = fitAt(pts, cx + 0.013, cy - 0.007);
+      ASSERT_TRUE(p.valid()) << gx << " " << gy;
+      const RollPitch want = expectedOrientation(gx, gy);
+      EXPECT_NEAR(p.roll, want.roll, 0.1 * kDeg);
+      EXPECT_NEAR(p.pitch, want.pitch, 0.1 * kDeg);
+      EXPECT_NEAR(p.z(), 1.5 + gx * 0.013 - gy * 0.007, 1e-3);
+      EXPECT_NEAR(p.center.x(), cx + 0.013, 1e-12);
+      EXPECT_GT(p.normal.z(), 0.0);
+      EXPECT_LT(p.var_z, 1e-8);
+      EXPECT_GT(p.points, 150u);
+    }
+  }
+}
+
+TEST(SurfPlane, UtmScaleCloudFitsAsAccuratelyAsNearTheOrigin) {
+  const double gx = 0.3, gy = -0.2;
+  const auto near = test::tiltedPlane(1.0, 2.0, 0.5, 0.02, 10.0, gx, gy, 0.005, 3);
+  auto far = near;
+  const Eigen::Vector3d shift(512345.0, 5403210.0, 300.0);
+  for (auto& p : far) p += shift;
+  const SurfPlane a = fitAt(near, 1.004, 1.998);
+  const SurfPlane b = fitAt(far, 1.004 + shift.x(), 1.998 + shift.y());
+  ASSERT_TRUE(a.valid() && b.valid());
+  EXPECT_NEAR(a.roll, b.roll, 0.01 * kDeg);
+  EXPECT_NEAR(a.pitch, b.pitch, 0.01 * kDeg);
+  EXPECT_NEAR(a.z() + shift.z(), b.z(), 1e-4);
+  EXPECT_NEAR(a.var_z, b.var_z, 1e-3 * a.var_z);
+  EXPECT_EQ(a.points, b.points);
+}
+
+TEST(SurfPlane, TrunkFillingThirtyPercentOfTheDiscDoesNotTiltThePlane) {
+  const double r = 0.15, gx = 0.25, gy = 0.1;
+  const double trunk_radius = std::sqrt(0.3) * r;  // 30% of the disc's area
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.07, 0.0), Eigen::Vector2d(-0.05, 0.06)}) {
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& p : test::tiltedPlane(0, 0, 0.5, 0.02, 0.0, gx, gy, 0.0))
+      if ((p.head<2>() - offset).norm() > trunk_radius) pts.push_back(p);
+    const double base = gx * offset.x() + gy * offset.y();
+    for (const auto& p : test::trunk(offset.x(), offset.y(), trunk_radius, base - 0.05, base + 2.0, 0.02))
+      pts.push_back(p);
+    SurfPlaneOptions o;
+    o.radius = r;
+    const SurfPlane p = fitAt(pts, 0.0, 0.0, o);
+    ASSERT_TRUE(p.valid());
+    const RollPitch want = expectedOrientation(gx, gy);
+    EXPECT_NEAR(p.roll, want.roll, 1.0 * kDeg) << offset.transpose();
+    EXPECT_NEAR(p.pitch, want.pitch, 1.0 * kDeg) << offset.transpose();
+    EXPECT_NEAR(p.z(), 0.0, 0.01);
+    EXPECT_GT(p.var_z, 0.01) << "the trunk shows in the roughness";
+  }
+}
+
+TEST(SurfPlane, VariancesGrowWithTheNoise) {
+  double last_z = -1.0, last_r = -1.0;
+  for (double sigma : {0.0, 0.003, 0.01, 0.03}) {
+    const auto pts = test::tiltedPlane(0, 0, 0.5, 0.02, 0.0, 0.1, 0.2, sigma, 11);
+    SurfPlaneOptions o;
+    o.inlier_threshold = std::max(0.02, 2.5 * sigma);
+    const SurfPlane p = fitAt(pts, 0.0, 0.0, o);
+    ASSERT_TRUE(p.valid());
+    EXPECT_GT(p.var_z, last_z) << sigma;
+    EXPECT_GT(p.var_roll, last_r) << sigma;
+    if (sigma > 0.0) {
+      EXPECT_NEAR(std::sqrt(p.var_z), sigma, 0.35 * sigma);
+    }
+    last_z = p.var_z;
+    last_r = p.var_roll;
+  }
+}
+
+TEST(SurfPlane, KappaScalesTheAngularVariances) {
+  const auto pts = test::tiltedPlane(0, 0, 0.5, 0.02, 0.0, 0.1, 0.2, 0.01, 11);
+  SurfPlaneOptions o;
+  const SurfPlane a = fitAt(pts, 0, 0, o);
+  o.kappa_roll = 4.0;
+  o.kappa_pitch = 0.5;
+  const SurfPlane b = fitAt(pts, 0, 0, o);
+  EXPECT_NEAR(b.var_roll, 4.0 * a.var_roll, 1e-12);
+  EXPECT_NEAR(b.var_pitch, 0.5 * a.var_pitch, 1e-12);
+  EXPECT_DOUBLE_EQ(a.var_z, b.var_z);
+}
+
+TEST(SurfPlane, EmptyOrTooFewPointsGiveNoSurface) {
+  const SurfPlane none = fitSurfPlane({}, 0.0, 0.0, SurfPlaneOptions{}, 1);
+  EXPECT_FALSE(none.valid());
+  EXPECT_EQ(none.status, SurfPlaneStatus::kTooFewPoints);
+  EXPECT_EQ(none.points, 0u);
+  const std::vector<Eigen::Vector3f> few = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0.1f, 0.1f, 0}};
+  EXPECT_EQ(fitSurfPlane(few, 0.0, 0.0, SurfPlaneOptions{}, 1).status, SurfPlaneStatus::kTooFewPoints);
+  // Far from any point of the map.
+  EXPECT_FALSE(fitAt(test::tiltedPlane(0, 0, 0.5, 0.02, 0, 0, 0), 10.0, 10.0).valid());
+}
+
+TEST(SurfPlane, ColinearOrVerticalPointsAreDegenerate) {
+  std::vector<Eigen::Vector3f> line;
+  for (int i = 0; i < 30; ++i) line.emplace_back(0.01f * i, 0.005f * i, 0.002f * i);
+  EXPECT_EQ(fitSurfPlane(line, 0.0, 0.0, SurfPlaneOptions{}, 1).status, SurfPlaneStatus::kDegenerate);
+  std::vector<Eigen::Vector3f> wall;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) wall.emplace_back(0.01f * i, 0.0f, 0.01f * j);
+  EXPECT_EQ(fitSurfPlane(wall, 0.0, 0.0, SurfPlaneOptions{}, 1).status, SurfPlaneStatus::kDegenerate);
+}
+
+TEST(SurfPlane, SameQueryGivesTheSameResultInAnyOrder) {
+  const auto pts = test::tiltedPlane(0, 0, 1.0, 0.02, 0.0, 0.1, 0.2, 0.02, 5);
+  const auto map = PointCloudMap::fromPoints(pts);
+  const SurfPlaneFitter fitter(map, SurfPlaneOptions{});
+  const SurfPlane a = fitter.fit(0.1, 0.2);
+  fitter.fit(-0.3, 0.4);
+  const SurfPlane b = fitter.fit(0.1, 0.2);
+  EXPECT_EQ(a.z(), b.z());
+  EXPECT_EQ(a.roll, b.roll);
+  EXPECT_EQ(a.var_pitch, b.var_pitch);
+}
+
+TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
+  const auto map = PointCloudMap::fromPoints({{0, 0, 0}});
+  auto expectInvalid = [&map](SurfPlaneOptions o, const std::string& field) {
+    try {
+      SurfPlaneFitter fitter(map, o);
+      FAIL() << field << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + field + "'"), std::string::npos) << e.what();
+    }
+  };
+  SurfPlaneOptions o;
+  o.radius = -0.1;
+  expectInvalid(o, "radius");
+  o = {};
+  o.radius = NAN;
+  expectInvalid(o, "radius");
+  o = {};
+  o.min_points = 2;
+  expectInvalid(o, "min_points");
+  o = {};
+  o.inlier_threshold = 0.0;
+  expectInvalid(o, "inlier_threshold");
+  o = {};
+  o.confidence = 1.0;
+  expectInvalid(o, "confidence");
+  o = {};
+  o.kappa_roll = -1.0;
+  expectInvalid(o, "kappa_roll");
+  o = {};
+  o.max_tilt = 2.0;
+  expectInvalid(o, "max_tilt");
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
