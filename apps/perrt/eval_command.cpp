@@ -53,9 +53,12 @@ int runEval(const std::vector<std::string>& args) {
   j["length_2d"] = m.length_2d;
   j["length_3d"] = m.length_3d;
   j["min_clearance"] = number(m.min_clearance);
-  j["nearest_obstacle"] = m.nearest_obstacle >= 0 ? nlohmann::json(truth.obstacles()[m.nearest_obstacle].kind + " " +
-                                                                    std::to_string(m.nearest_obstacle))
-                                                  : nlohmann::json(nullptr);
+  if (m.nearest_obstacle >= 0) {
+    const auto& o = truth.obstacles()[static_cast<std::size_t>(m.nearest_obstacle)];
+    j["nearest_obstacle"] = {{"index", m.nearest_obstacle}, {"kind", o.kind}, {"x", o.x}, {"y", o.y}, {"radius", o.radius}};
+  } else {
+    j["nearest_obstacle"] = nullptr;
+  }
   j["collision"] = m.collision;
   j["robot_radius"] = options.robot_radius;
   j["max_slope_deg"] = m.max_slope * kDeg;

@@ -19,7 +19,7 @@ int runScene(const std::vector<std::string>& args) {
   std::uint64_t seed = 0;
   pe_rrtstar::SceneOptions options;
   pe_rrtstar::SceneWriteOptions write;
-  std::vector<double> size;
+  std::vector<double> size, origin;
   std::string known;
   for (const auto& n : pe_rrtstar::presetNames()) known += (known.empty() ? "" : ", ") + n;
   po::options_description desc("options (metres)");
@@ -31,9 +31,11 @@ int runScene(const std::vector<std::string>& args) {
        "map cell: one top-surface return per cell")
       ("size", po::value(&size)->multitoken(), "scene width and depth W H (default: the preset's)")
       ("truth-resolution", po::value(&write.truth_resolution)->default_value(write.truth_resolution),
-       "node spacing of the ground-truth grids");
+       "node spacing of the ground-truth grids")
+      ("origin", po::value(&origin)->multitoken(),
+       "X Y Z added to every written coordinate, e.g. UTM (the map is then written as float64)");
   po::variables_map vm;
-  if (!parseOptions("scene", "--preset NAME --seed S --out DIR [--resolution M] [--size W H]", desc, {}, args, vm,
+  if (!parseOptions("scene", "--preset NAME --seed S --out DIR [--resolution M] [--size W H] [--origin X Y Z]", desc, {}, args, vm,
                     std::cout))
     return kOk;
   if (vm.count("size")) {
@@ -41,6 +43,10 @@ int runScene(const std::vector<std::string>& args) {
     options.size_x = size[0];
     options.size_y = size[1];
     if (!(options.size_x > 0.0) || !(options.size_y > 0.0)) throw UsageError("--size values must be > 0");
+  }
+  if (vm.count("origin")) {
+    if (origin.size() != 3) throw UsageError("--origin takes three values, X Y Z");
+    write.origin = {origin[0], origin[1], origin[2]};
   }
   if (!(options.resolution > 0.0)) throw UsageError("--resolution must be > 0");
   if (!(write.truth_resolution > 0.0)) throw UsageError("--truth-resolution must be > 0");

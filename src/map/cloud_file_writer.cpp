@@ -1,6 +1,7 @@
 #include "pe_rrtstar/map/cloud_file.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/text_io.h"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -81,11 +82,7 @@ void writeCloudFile(const std::string& path, const std::vector<Eigen::Vector3d>&
     std::filesystem::remove(tmp, ec);
     throw InputError("cannot write point cloud '" + path + "' (directory missing or not writable?)");
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot move point cloud into place at '" + path + "': " + ec.message());
-  }
+  commitPartialFile(tmp, path);
 }
 
 }  // namespace pe_rrtstar

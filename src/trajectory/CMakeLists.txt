@@ -1,0 +1,2 @@
+target_sources(pe_rrtstar_core PRIVATE
+  trajectory.cpp)

@@ -1,0 +1,2 @@
+# tests of the metrics module
+pe_rrtstar_add_test(test_metrics test_metrics.cpp)
