@@ -207,6 +207,7 @@ void SurfPlaneOptions::validate() const {
   if (!(kappa_roll >= 0.0) || !std::isfinite(kappa_roll)) invalid("kappa_roll", kappa_roll, "must be finite and >= 0");
   if (!(kappa_pitch >= 0.0) || !std::isfinite(kappa_pitch))
     invalid("kappa_pitch", kappa_pitch, "must be finite and >= 0");
+  if (!(overhead_clearance > 0.0)) invalid("overhead_clearance", overhead_clearance, "must be > 0 m");
 }
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
@@ -233,15 +234,26 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
     return result;
   }
 
-  const double k_minus_1 = static_cast<double>(pts.size() - 1);
+  // Points higher than overhead_clearance above the plane (a canopy) are above the robot:
+  // they are neither ground nor obstacle, and stay out of K and the variances.
   const double z_center = plane.heightAt(0.0, 0.0);
   double sum_dz2 = 0.0, sum_dn2 = 0.0;
+  std::size_t k = 0;
   for (const auto& p : pts) {
     const double dz = p.z() - plane.heightAt(p.x(), p.y());
+    if (dz > options.overhead_clearance) continue;
     const double dn = plane.n.dot(p - Eigen::Vector3d(0.0, 0.0, z_center));
     sum_dz2 += dz * dz;
     sum_dn2 += dn * dn;
+    ++k;
   }
+  result.points = k;
+  result.overhead = pts.size() - k;
+  if (k < std::max<std::size_t>(options.min_points, 3)) {
+    result.status = SurfPlaneStatus::kTooFewPoints;
+    return result;
+  }
+  const double k_minus_1 = static_cast<double>(k - 1);
   const RollPitch rp = rollPitchFromNormal(plane.n);
   result.status = SurfPlaneStatus::kOk;
   result.center = {x, y, z0 + z_center};

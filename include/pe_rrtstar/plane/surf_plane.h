@@ -24,6 +24,9 @@ struct SurfPlaneOptions {
   double confidence = 0.99;        ///< Stop once an all-inlier sample was drawn with this probability.
   double kappa_roll = 1.0;         ///< κ_r: σ²_roll = κ_r Σ[n·(p_k−c)]²/(K−1), rad²/m².
   double kappa_pitch = 1.0;        ///< κ_p: likewise for pitch, rad²/m².
+  /// Points higher than this above the fitted plane are overhead (a tree's canopy, above the
+  /// robot) and are left out of K and the variances, m. Infinity keeps every point.
+  double overhead_clearance = 1.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
 
   /// \throws InputError naming the first invalid field and its value.
@@ -48,7 +51,8 @@ struct SurfPlane {
   double var_z = 0.0;      ///< σ²_z: mean squared vertical residual to the plane, m².
   double var_roll = 0.0;   ///< σ²_roll, rad².
   double var_pitch = 0.0;  ///< σ²_pitch, rad².
-  std::size_t points = 0;  ///< K: points in the cylinder.
+  std::size_t points = 0;  ///< K: points in the cylinder, overhead points excluded.
+  std::size_t overhead = 0;  ///< Points in the cylinder higher than overhead_clearance above the plane.
   std::size_t inliers = 0; ///< Points within inlier_threshold of the final plane.
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }
@@ -59,7 +63,8 @@ struct SurfPlane {
 ///
 /// RANSAC over 3-point samples (iterations adapted to the inlier ratio, steep candidates
 /// rejected), then least-squares refinement on the inliers, so a trunk or a stone in the
-/// cylinder does not tilt the plane. The normal points up. Variances, over all K points:
+/// cylinder does not tilt the plane. The normal points up. Variances, over the K points of
+/// the cylinder that are not overhead (see overhead_clearance):
 ///   σ²_z = Σ_k (z_k − z_plane(x_k, y_k))² / (K−1),
 ///   σ²_roll = κ_r Σ_k [n·(p_k − c)]² / (K−1), σ²_pitch likewise with κ_p.
 /// The paper writes z_Surf (the centre height) in σ²_z; we use the plane's height at each

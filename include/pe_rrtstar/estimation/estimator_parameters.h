@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// Every parameter of the support-plane estimator, settable by name (the same names in
+/// `.cfg` files, with `--set` and in code). docs/parameters.md gives each default's reason.
+
+#include "pe_rrtstar/estimation/traversability.h"
+#include "pe_rrtstar/gp/fit.h"
+#include "pe_rrtstar/gp/training_window.h"
+#include "pe_rrtstar/plane/surf_plane.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace pe_rrtstar {
+
+/// What the estimator believes the ground is.
+enum class EstimatorMode {
+  kPe,   ///< PE-RRT*: Pro-Plane and EP-Plane fused by their uncertainty (the paper).
+  kPf,   ///< PF-RRT*: the plane fitted on the cloud is the ground; PUTN-style τ.
+  kPro,  ///< Proprioception only: the trajectory's MV-GPR; the map is not used.
+};
+
+/// "pe", "pf" or "pro". \throws InputError for any other name.
+EstimatorMode parseEstimatorMode(const std::string& name);
+const char* estimatorModeName(EstimatorMode mode);
+
+/// The estimator's parameters. Units: metres, radians.
+struct EstimatorParameters {
+  EstimatorMode mode = EstimatorMode::kPe;
+  SurfPlaneOptions surf;                ///< plane_radius, inlier_threshold, min_points, kappa_*.
+  TraversabilityModel traversability;   ///< h_crit, s_crit, eps_crit, alpha_*, mu.
+  double base_height = 0.15;    ///< Odometry origin above the ground contact, along the body z axis, m.
+  double pose_variance_z = 1e-4;  ///< σ²_Pro,z,i of a pose's contact height ("from TF"), m².
+  TrainingWindowOptions training;     ///< training_size, training_spacing.
+  GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
+  /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing
+  /// is its sparsity term.
+  double map_resolution = 0.02;
+  std::size_t cache_capacity = 1u << 20;  ///< Estimates kept per estimator; 0 disables the cache.
+
+  /// Sets the parameter `name` from its text `value`.
+  /// \throws InputError for an unknown name (listing the known ones) or a value that does
+  ///         not parse; range checks are validate()'s.
+  void set(const std::string& name, const std::string& value);
+
+  /// The value of `name` as text (round-trips through set()). \throws InputError if unknown.
+  std::string get(const std::string& name) const;
+
+  /// Every settable name, in a stable order, with a one-line description each.
+  static std::vector<std::pair<std::string, std::string>> describe();
+
+  /// \throws InputError naming the first invalid parameter and its value.
+  void validate() const;
+};
+
+}  // namespace pe_rrtstar

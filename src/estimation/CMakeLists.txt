@@ -1,0 +1,8 @@
+target_sources(pe_rrtstar_core PRIVATE
+  traversability.cpp
+  fusion.cpp
+  estimator_parameters.cpp
+  proprioception.cpp
+  external_perception.cpp
+  estimate_cache.cpp
+  splane_estimator.cpp)

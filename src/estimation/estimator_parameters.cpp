@@ -1,0 +1,151 @@
+#include "pe_rrtstar/estimation/estimator_parameters.h"
+
+#include "pe_rrtstar/common/error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+namespace pe_rrtstar {
+namespace {
+
+double parseNumber(const std::string& name, const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  while (end && (*end == ' ' || *end == '\t')) ++end;
+  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE)
+    throw InputError("estimator parameter '" + name + "': '" + text + "' is not a number");
+  return v;
+}
+
+std::size_t parseCount(const std::string& name, const std::string& text) {
+  const double v = parseNumber(name, text);
+  if (!(v >= 0.0) || v != std::floor(v) || v > 1e12)
+    throw InputError("estimator parameter '" + name + "': '" + text + "' is not a non-negative integer");
+  return static_cast<std::size_t>(v);
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+struct Entry {
+  const char* name;
+  const char* description;
+  std::function<void(EstimatorParameters&, const std::string&)> set;
+  std::function<std::string(const EstimatorParameters&)> get;
+};
+
+// A real-valued parameter reached through `field`.
+template <class Field>
+Entry real(const char* name, const char* description, Field field) {
+  return {name, description,
+          [name, field](EstimatorParameters& p, const std::string& v) { field(p) = parseNumber(name, v); },
+          [field](const EstimatorParameters& p) { return formatNumber(field(p)); }};
+}
+
+template <class Field>
+Entry count(const char* name, const char* description, Field field) {
+  return {name, description,
+          [name, field](EstimatorParameters& p, const std::string& v) { field(p) = parseCount(name, v); },
+          [field](const EstimatorParameters& p) {
+            return std::to_string(field(p));
+          }};
+}
+
+const std::vector<Entry>& table() {
+  using P = EstimatorParameters;
+  static const std::vector<Entry> entries = {
+      {"mode", "pe (fusion, the paper), pf (plane fit on the cloud) or pro (proprioception only)",
+       [](P& p, const std::string& v) { p.mode = parseEstimatorMode(v); },
+       [](const P& p) { return std::string(estimatorModeName(p.mode)); }},
+      real("plane_radius", "radius of the Surf-Plane's disc of map points, m", [](auto& p) -> auto& { return p.surf.radius; }),
+      real("inlier_threshold", "RANSAC inlier distance of the Surf-Plane, m", [](auto& p) -> auto& { return p.surf.inlier_threshold; }),
+      count("min_points", "fewer map points in the disc: no Surf-Plane", [](auto& p) -> auto& { return p.surf.min_points; }),
+      real("overhead_clearance", "points higher above the Surf-Plane are overhead (canopy), ignored, m", [](auto& p) -> auto& { return p.surf.overhead_clearance; }),
+      real("kappa_roll", "kappa_r of the Surf-Plane's roll variance, rad^2/m^2", [](auto& p) -> auto& { return p.surf.kappa_roll; }),
+      real("kappa_pitch", "kappa_p of the Surf-Plane's pitch variance, rad^2/m^2", [](auto& p) -> auto& { return p.surf.kappa_pitch; }),
+      real("h_crit", "vegetation height above which a location is an obstacle, m", [](auto& p) -> auto& { return p.traversability.h_crit; }),
+      real("obstacle_fraction", "share of disc points above h_crit over the S-Plane that is an obstacle", [](auto& p) -> auto& { return p.traversability.obstacle_fraction; }),
+      real("s_crit", "steepest traversable slope, rad", [](auto& p) -> auto& { return p.traversability.s_crit; }),
+      real("eps_crit", "largest acceptable uncertainty epsilon", [](auto& p) -> auto& { return p.traversability.eps_crit; }),
+      real("alpha_slope", "weight alpha_1 of the slope in tau", [](auto& p) -> auto& { return p.traversability.alpha_slope; }),
+      real("alpha_uncertainty", "weight alpha_2 of the uncertainty in tau", [](auto& p) -> auto& { return p.traversability.alpha_uncertainty; }),
+      real("alpha_height", "weight alpha_3 of the vegetation height in tau", [](auto& p) -> auto& { return p.traversability.alpha_height; }),
+      real("mu", "weight of the angular variances in epsilon, m^2/rad^2", [](auto& p) -> auto& { return p.traversability.mu; }),
+      real("base_height", "odometry origin above the ground contact, along the body z axis, m", [](auto& p) -> auto& { return p.base_height; }),
+      real("pose_variance_z", "variance of a pose's contact height, m^2", [](auto& p) -> auto& { return p.pose_variance_z; }),
+      count("training_size", "poses in the GP training window (the last N)", [](auto& p) -> auto& { return p.training.capacity; }),
+      real("training_spacing", "path length between training poses, m", [](auto& p) -> auto& { return p.training.spacing; }),
+      real("map_resolution", "map point spacing, m (pf mode's sparsity)", [](auto& p) -> auto& { return p.map_resolution; }),
+      count("cache_capacity", "estimates cached per estimator (0: no cache)", [](auto& p) -> auto& { return p.cache_capacity; }),
+      {"seed", "seed of the RANSAC and of the GP restarts",
+       [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
+       [](const P& p) { return std::to_string(p.surf.seed); }},
+  };
+  return entries;
+}
+
+const Entry& find(const std::string& name) {
+  for (const Entry& e : table())
+    if (name == e.name) return e;
+  std::string known;
+  for (const Entry& e : table()) known += std::string(known.empty() ? "" : ", ") + e.name;
+  throw InputError("unknown estimator parameter '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+EstimatorMode parseEstimatorMode(const std::string& name) {
+  if (name == "pe") return EstimatorMode::kPe;
+  if (name == "pf") return EstimatorMode::kPf;
+  if (name == "pro") return EstimatorMode::kPro;
+  throw InputError("unknown estimator mode '" + name + "' (known: pe, pf, pro)");
+}
+
+const char* estimatorModeName(EstimatorMode mode) {
+  switch (mode) {
+    case EstimatorMode::kPe: return "pe";
+    case EstimatorMode::kPf: return "pf";
+    case EstimatorMode::kPro: return "pro";
+  }
+  return "?";
+}
+
+void EstimatorParameters::set(const std::string& name, const std::string& value) { find(name).set(*this, value); }
+
+std::string EstimatorParameters::get(const std::string& name) const { return find(name).get(*this); }
+
+std::vector<std::pair<std::string, std::string>> EstimatorParameters::describe() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Entry& e : table()) out.emplace_back(e.name, e.description);
+  return out;
+}
+
+void EstimatorParameters::validate() const {
+  surf.validate();
+  traversability.validate();
+  training.validate();
+  gp.validate();
+  auto require = [](bool ok, const char* name, double v, const char* rule) {
+    if (ok) return;
+    std::ostringstream os;
+    os << "estimator parameter '" << name << "' " << rule << " (got " << v << ")";
+    throw InputError(os.str());
+  };
+  require(base_height >= 0.0 && std::isfinite(base_height), "base_height", base_height, "must be finite and >= 0 m");
+  require(pose_variance_z > 0.0 && std::isfinite(pose_variance_z), "pose_variance_z", pose_variance_z,
+          "must be finite and > 0 m^2");
+  require(map_resolution > 0.0 && std::isfinite(map_resolution), "map_resolution", map_resolution,
+          "must be finite and > 0 m");
+}
+
+}  // namespace pe_rrtstar

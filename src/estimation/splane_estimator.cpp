@@ -1,0 +1,188 @@
+#include "pe_rrtstar/estimation/splane_estimator.h"
+
+#include "estimate_cache.h"
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/estimation/fusion.h"
+#include "pe_rrtstar/plane/orientation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pe_rrtstar {
+namespace {
+
+PlaneEstimate planeOf(const SurfPlane& s) { return {s.z(), s.roll, s.pitch, s.var_z, s.var_roll, s.var_pitch}; }
+
+// Variance of the map's heights, from at most ~100k evenly strided points.
+double heightVariance(const PointCloudMap& map) {
+  const auto& pts = map.local().points();
+  if (pts.size() < 2) return 0.0;
+  const std::size_t stride = std::max<std::size_t>(1, pts.size() / 100000);
+  double sum = 0.0, sum2 = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < pts.size(); i += stride, ++n) {
+    sum += pts[i].z();
+    sum2 += static_cast<double>(pts[i].z()) * pts[i].z();
+  }
+  const double mean = sum / static_cast<double>(n);
+  return std::max(0.0, sum2 / static_cast<double>(n) - mean * mean);
+}
+
+}  // namespace
+
+SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const std::vector<Pose>& trajectory,
+                                 const EstimatorParameters& parameters)
+    : map_(std::move(map)), params_(parameters) {
+  params_.validate();
+  if (!map_ && params_.mode != EstimatorMode::kPro)
+    throw InputError(std::string("estimator: mode '") + estimatorModeName(params_.mode) + "' needs a map");
+  if (trajectory.empty()) throw InputError("estimator: the trajectory has no pose");
+  if (map_) fitter_.emplace(*map_, params_.surf);
+  pro_.emplace(trajectory, params_.base_height, params_.training, params_.gp);
+  if (map_) map_height_variance_ = heightVariance(*map_);
+  if (params_.mode == EstimatorMode::kPe) fitDepth();
+  if (params_.cache_capacity > 0) cache_ = std::make_unique<EstimateCache>(params_.cache_capacity);
+}
+
+SPlaneEstimator::~SPlaneEstimator() = default;
+
+// H_i = z_Surf,i − z_Pro,i at every training contact that has a Surf-Plane, with
+// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i.
+void SPlaneEstimator::fitDepth() {
+  const Eigen::MatrixXd xy = pro_->trainingInputs();
+  const Eigen::MatrixXd y = pro_->trainingOutputs();
+  Eigen::MatrixXd inputs(xy.rows(), 2);
+  Eigen::VectorXd depth(xy.rows()), noise(xy.rows());
+  Eigen::Index n = 0;
+  std::vector<Eigen::Vector3f> scratch;
+  for (Eigen::Index i = 0; i < xy.rows(); ++i) {
+    const SurfPlane surf = fitter_->fit(xy(i, 0), xy(i, 1), scratch);
+    if (!surf.valid()) continue;
+    inputs.row(n) = xy.row(i);
+    depth(n) = surf.z() - y(i, 0);
+    noise(n) = params_.pose_variance_z + surf.var_z;
+    ++n;
+  }
+  std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
+  if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
+  depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr);
+}
+
+void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {
+  if (pro_->update(poses) && params_.mode == EstimatorMode::kPe) fitDepth();
+  if (cache_) cache_->clear();
+}
+
+TerrainEstimate SPlaneEstimator::estimate(double x, double y) const {
+  if (cache_) {
+    if (auto hit = cache_->find(x, y)) return *hit;
+  }
+  TerrainEstimate e = compute(x, y);
+  if (cache_) cache_->insert(e);
+  return e;
+}
+
+TerrainEstimate SPlaneEstimator::compute(double x, double y) const {
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    TerrainEstimate e;
+    e.x = x;
+    e.y = y;
+    return e;
+  }
+  switch (params_.mode) {
+    case EstimatorMode::kPe: return computePe(x, y);
+    case EstimatorMode::kPf: return computePf(x, y);
+    case EstimatorMode::kPro: return computePro(x, y);
+  }
+  return {};
+}
+
+TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
+  TerrainEstimate e;
+  e.x = x;
+  e.y = y;
+  e.pro = proWithMapPrior(x, y);
+  e.surf = fitter_->fit(x, y);
+  if (!e.surf.valid()) return e;  // no map here: nothing to stand on that we know of
+  e.has_surface = true;
+  e.ep = depth_->epPlane(e.surf);
+  FusionWeights w;
+  e.support = fusePlanes(e.ep, e.pro, &w);
+  e.w_z = w.z;
+  e.w_roll = w.roll;
+  e.w_pitch = w.pitch;
+  e.rigid_fraction = rigidFraction(e);
+  params_.traversability.evaluate(e);
+  return e;
+}
+
+// The MV-GPR's height variance far from the drive is its Ω_zz, the spread of heights the
+// drive saw: a short drive sees far less than the terrain has, and the GP would then be
+// confidently wrong away from it. The map shows the spread: its height variance is the
+// prior variance of the Pro-Plane's height wherever it exceeds Ω_zz.
+PlaneEstimate SPlaneEstimator::proWithMapPrior(double x, double y) const {
+  PlaneEstimate p = pro_->predict(x, y);
+  const double omega_zz = pro_->model().hyperparameters().omega(0, 0);
+  if (omega_zz > 0.0 && map_height_variance_ > omega_zz) p.var_z *= map_height_variance_ / omega_zz;
+  return p;
+}
+
+// Share of the disc's points more than h_crit above the S-Plane (heights along the vertical
+// at each point), among those that are not overhead of the Surf-Plane.
+double SPlaneEstimator::rigidFraction(const TerrainEstimate& e) const {
+  const PlaneEstimate& support = e.support;
+  std::vector<Eigen::Vector3f> pts;
+  map_->cylinderQuery(e.x, e.y, params_.surf.radius, pts);
+  if (pts.empty()) return 0.0;
+  const Eigen::Vector3d n = normalFromRollPitch({support.roll, support.pitch});
+  const Eigen::Vector3d c = map_->toLocal(Eigen::Vector3d(e.x, e.y, support.z)).cast<double>();
+  const double limit = params_.traversability.h_crit;
+  const double overhead = e.surf.z() - support.z + params_.surf.overhead_clearance;
+  std::size_t rigid = 0, below = 0;
+  for (const auto& p : pts) {
+    const Eigen::Vector3d d = p.cast<double>() - c;
+    const double height = d.z() + (n.x() * d.x() + n.y() * d.y()) / n.z();
+    if (height > overhead) continue;
+    ++below;
+    rigid += height > limit;
+  }
+  return below > 0 ? static_cast<double>(rigid) / static_cast<double>(below) : 0.0;
+}
+
+// PUTN's view: the fitted plane is the ground. τ weighs the slope, the roughness of the
+// fit (ε of the Surf-Plane) and the sparsity of its points with the same α's, the last in
+// place of the vegetation height, which this view cannot see.
+TerrainEstimate SPlaneEstimator::computePf(double x, double y) const {
+  TerrainEstimate e;
+  e.x = x;
+  e.y = y;
+  e.surf = fitter_->fit(x, y);
+  if (!e.surf.valid()) return e;
+  e.has_surface = true;
+  e.support = planeOf(e.surf);
+  e.ep = e.support;
+  const TraversabilityModel& t = params_.traversability;
+  e.slope = slopeAngle({e.support.roll, e.support.pitch});
+  e.uncertainty = e.support.var_z + t.mu * (e.support.var_roll + e.support.var_pitch);
+  const double cell = params_.map_resolution;
+  const double expected = M_PI * params_.surf.radius * params_.surf.radius / (cell * cell);
+  const double sparsity = std::clamp(1.0 - static_cast<double>(e.surf.points) / expected, 0.0, 1.0);
+  const double tau = t.alpha_slope * e.slope / t.s_crit + t.alpha_uncertainty * e.uncertainty / t.eps_crit +
+                     t.alpha_height * sparsity;
+  e.traversability = std::isfinite(tau) ? tau : 1.0;
+  return e;
+}
+
+TerrainEstimate SPlaneEstimator::computePro(double x, double y) const {
+  TerrainEstimate e;
+  e.x = x;
+  e.y = y;
+  e.has_surface = true;
+  e.pro = pro_->predict(x, y);
+  e.support = e.pro;
+  e.w_z = e.w_roll = e.w_pitch = 1.0;
+  params_.traversability.evaluate(e);  // surf is invalid: h = 0, never an obstacle
+  return e;
+}
+
+}  // namespace pe_rrtstar

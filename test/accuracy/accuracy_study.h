@@ -1,0 +1,42 @@
+#pragma once
+// The support-plane accuracy study of docs/accuracy.md: estimates in pe, pf and pro modes
+// on generated scenes, against the generator's analytic truth.
+
+#include "pe_rrtstar/estimation/estimator_parameters.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pe_rrtstar::study {
+
+/// Errors of one mode on one set of query points.
+struct ModeErrors {
+  std::size_t points = 0;     ///< Queries with a surface.
+  std::size_t no_surface = 0; ///< Queries without one.
+  double rmse_z = 0.0;        ///< m.
+  double rmse_roll = 0.0;     ///< rad.
+  double rmse_pitch = 0.0;    ///< rad.
+};
+
+/// The study's result on one scene.
+struct SceneAccuracy {
+  std::string preset;
+  std::uint64_t seed = 0;
+  ModeErrors pe_far, pf_far, pro_far;     ///< Under vegetation, within 10 m of the drive.
+  ModeErrors pe_near, pro_near;           ///< Under vegetation, within 2 m of the drive.
+  std::size_t trunk_queries = 0;          ///< Inside a trunk or within plane_radius of it.
+  std::size_t trunk_flagged = 0;          ///< ... flagged as obstacle or without surface.
+  std::size_t grass_queries = 0;          ///< Grass ≤ 0.25 m, no obstacle or bush in the disc.
+  std::size_t grass_flagged = 0;          ///< ... flagged as obstacle.
+  double estimate_seconds = 0.0;          ///< Wall time of the pe estimates (cold cache).
+};
+
+/// Generates the scene, builds the three estimators with `base` parameters (mode and
+/// base_height set per mode and scene) and evaluates them at seeded query points.
+SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base);
+
+/// RMSE over several scenes' errors, weighted by their point counts.
+ModeErrors pool(const std::vector<ModeErrors>& parts);
+
+}  // namespace pe_rrtstar::study

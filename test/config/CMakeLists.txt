@@ -1,0 +1,1 @@
+pe_rrtstar_add_test(test_config ini_file_test.cpp plan_config_test.cpp)

@@ -1,0 +1,97 @@
+#include "pe_rrtstar/config/plan_config.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+namespace pe_rrtstar {
+namespace {
+
+const char* kConfig =
+    "[problem]\nmap = scene/map.pcd\ntrajectory = /abs/trajectory.tum\nstart.x = 1\nstart.y = -2.5\n"
+    "goal.x = 10\ngoal.y = 3\nthreshold = 0.5\n"
+    "[planner]\nname = PFRRTstar\ntime_limit = 2\nseed = 7\nrange = 0.8\ninflation_radius = 0.3\n"
+    "[estimator]\nbase_height = 0.2\nh_crit = 0.25\n"
+    "[robot]\nlength = 0.8\n"
+    "[benchmark]\nplanners = PERRTstar RRTstar\nrun_count = 3\nseeds = 4 5 6\noutput = out/bench.log\n"
+    "[output]\ndir = results\n"
+    "[scene]\npreset = hillside\n";
+
+std::string errorOf(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    PlanConfig::read(path, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlanConfig, ReadsEverySectionAndResolvesPaths) {
+  test::TempDir dir;
+  const std::string path = dir.path("plan.cfg");
+  test::writeText(path, kConfig);
+  const PlanConfig c = PlanConfig::read(path);
+  EXPECT_EQ(c.problem.map, dir.path("scene/map.pcd"));
+  EXPECT_EQ(c.problem.trajectory, "/abs/trajectory.tum");
+  EXPECT_EQ(c.problem.start, Eigen::Vector2d(1.0, -2.5));
+  EXPECT_DOUBLE_EQ(c.problem.threshold, 0.5);
+  EXPECT_FALSE(c.problem.bounds_low.has_value());
+  EXPECT_EQ(c.planner.name, "PFRRTstar");
+  EXPECT_DOUBLE_EQ(c.planner.time_limit, 2.0);
+  EXPECT_EQ(c.planner.seed, 7u);
+  ASSERT_EQ(c.planner.parameters.size(), 2u);
+  EXPECT_EQ(c.planner.parameters[0].key, "range");
+  EXPECT_EQ(c.planner.parameters[0].origin, path + ":13");
+  EXPECT_DOUBLE_EQ(c.estimator.base_height, 0.2);
+  EXPECT_DOUBLE_EQ(c.estimator.traversability.h_crit, 0.25);
+  EXPECT_DOUBLE_EQ(c.robot.length, 0.8);
+  EXPECT_EQ(c.benchmark.planners, (std::vector<std::string>{"PERRTstar", "RRTstar"}));
+  EXPECT_EQ(c.benchmark.seeds, (std::vector<std::uint64_t>{4, 5, 6}));
+  EXPECT_EQ(c.benchmark.output, dir.path("out/bench.log"));
+  EXPECT_EQ(c.output_dir, dir.path("results"));
+}
+
+TEST(PlanConfig, OverridesFromTheCommandLine) {
+  test::TempDir dir;
+  const std::string path = dir.path("plan.cfg");
+  test::writeText(path, kConfig);
+  const PlanConfig c = PlanConfig::read(path, {"estimator.base_height=0.3", "problem.goal.x=-4"});
+  EXPECT_DOUBLE_EQ(c.estimator.base_height, 0.3);
+  EXPECT_DOUBLE_EQ(c.problem.goal.x(), -4.0);
+  EXPECT_NE(errorOf(path, {"estimator.base_hieght=0.3"}).find("--set"), std::string::npos);
+}
+
+TEST(PlanConfig, UnknownSectionsKeysAndBadValuesNameFileLineAndKey) {
+  test::TempDir dir;
+  const std::string path = dir.path("bad.cfg");
+  auto with = [&](const std::string& extra) {
+    test::writeText(path, std::string(kConfig) + extra);
+    return errorOf(path);
+  };
+  std::string e = with("[planer]\nname = X\n");
+  EXPECT_NE(e.find(path + ":30"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown section [planer]"), std::string::npos) << e;
+  e = with("[robot]\nwheels = 4\n");
+  EXPECT_NE(e.find(path + ":29"), std::string::npos) << "a repeated section is a syntax error: " << e;
+  const std::string minimal = "[problem]\nmap = m.pcd\ntrajectory = t.tum\nstart.x = 1\nstart.y = 1\ngoal.x = 2\ngoal.y = 2\n";
+  test::writeText(path, minimal + "[robot]\nwheels = 4\n");
+  e = errorOf(path);
+  EXPECT_NE(e.find(path + ":9: robot.wheels = '4': unknown key"), std::string::npos) << e;
+  test::writeText(path, "[problem]\nmap = m.pcd\ntrajectory = t.tum\nstart.x = one\n");
+  e = errorOf(path);
+  EXPECT_NE(e.find(path + ":4: problem.start.x = 'one'"), std::string::npos) << e;
+  test::writeText(path, "[problem]\nmap = m.pcd\ntrajectory = t.tum\nstart.x = 1\nstart.y = 1\ngoal.x = 2\n");
+  EXPECT_NE(errorOf(path).find("missing required key problem.goal.y"), std::string::npos);
+  test::writeText(path, minimal + "[estimator]\nalpha_slope = 0.9\n");
+  EXPECT_NE(errorOf(path).find("sum to 1"), std::string::npos);
+  test::writeText(path, minimal + "[estimator]\nplane_radius = -1\n");
+  EXPECT_NE(errorOf(path).find("'radius'"), std::string::npos) << errorOf(path);
+  test::writeText(path, minimal + "[planner]\ntime_limit = 0\n");
+  EXPECT_NE(errorOf(path).find(":9: planner.time_limit = '0': must be > 0"), std::string::npos) << errorOf(path);
+  test::writeText(path, minimal + "bounds.low.x = 0\n");
+  EXPECT_NE(errorOf(path).find("all four"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pe_rrtstar

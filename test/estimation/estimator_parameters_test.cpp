@@ -1,0 +1,76 @@
+#include "pe_rrtstar/estimation/estimator_parameters.h"
+
+#include "pe_rrtstar/common/error.h"
+
+#include <gtest/gtest.h>
+
+namespace pe_rrtstar {
+namespace {
+
+TEST(EstimatorParameters, EveryNameRoundTrips) {
+  const auto described = EstimatorParameters::describe();
+  for (const char* required : {"plane_radius", "h_crit", "s_crit", "eps_crit", "alpha_slope", "alpha_uncertainty",
+                               "alpha_height", "mu", "kappa_roll", "kappa_pitch", "base_height", "training_size",
+                               "training_spacing"}) {
+    EXPECT_TRUE(std::any_of(described.begin(), described.end(), [&](const auto& d) { return d.first == required; }))
+        << required;
+  }
+  EstimatorParameters p;
+  for (const auto& [name, description] : described) {
+    EXPECT_FALSE(description.empty()) << name;
+    EstimatorParameters q;
+    q.set(name, p.get(name));
+    EXPECT_EQ(q.get(name), p.get(name)) << name;
+  }
+}
+
+TEST(EstimatorParameters, SetByNameReachesTheField) {
+  EstimatorParameters p;
+  p.set("plane_radius", "0.2");
+  p.set("base_height", "0.3");
+  p.set("training_size", "150");
+  p.set("mode", "pf");
+  p.set("h_crit", "1e-1");
+  EXPECT_DOUBLE_EQ(p.surf.radius, 0.2);
+  EXPECT_DOUBLE_EQ(p.base_height, 0.3);
+  EXPECT_EQ(p.training.capacity, 150u);
+  EXPECT_EQ(p.mode, EstimatorMode::kPf);
+  EXPECT_DOUBLE_EQ(p.traversability.h_crit, 0.1);
+}
+
+TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
+  EstimatorParameters p;
+  try {
+    p.set("plane_radus", "0.2");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'plane_radus'"), std::string::npos);
+    EXPECT_NE(what.find("plane_radius"), std::string::npos) << "lists the known names";
+  }
+  EXPECT_THROW(p.set("plane_radius", "wide"), InputError);
+  EXPECT_THROW(p.set("plane_radius", "0.2m"), InputError);
+  EXPECT_THROW(p.set("training_size", "1.5"), InputError);
+  EXPECT_THROW(p.set("training_size", "-3"), InputError);
+  EXPECT_THROW(p.set("mode", "magic"), InputError);
+  EXPECT_THROW(p.get("nope"), InputError);
+}
+
+TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
+  EstimatorParameters p;
+  EXPECT_NO_THROW(p.validate());
+  p.set("plane_radius", "-0.15");
+  EXPECT_THROW(p.validate(), InputError);
+  p = {};
+  p.set("alpha_slope", "0.9");
+  EXPECT_THROW(p.validate(), InputError);
+  p = {};
+  p.set("base_height", "-1");
+  EXPECT_THROW(p.validate(), InputError);
+  p = {};
+  p.set("training_size", "0");
+  EXPECT_THROW(p.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace pe_rrtstar

@@ -1,0 +1,154 @@
+#include "pe_rrtstar/estimation/splane_estimator.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+namespace pe_rrtstar {
+namespace {
+
+// A field on the plane z = 0.1 x: bare for x < 3, grass 0.15 m tall (top returns only, the
+// ground hidden) for x >= 3, a trunk of radius 0.15 m at (7, 1.5). The robot drove along
+// y = 0 from x = 0.5 to 9 at 0.05 m a pose with its base 0.15 m above the ground.
+constexpr double kSlope = 0.1, kGrass = 0.15, kBase = 0.15;
+const Eigen::Vector2d kTrunk(7.0, 1.5);
+
+double ground(double x) { return kSlope * x; }
+
+std::shared_ptr<const PointCloudMap> fieldMap() {
+  std::vector<Eigen::Vector3d> pts;
+  std::uint64_t seed = 17;
+  for (int i = 0; i <= 500; ++i) {
+    for (int j = 0; j <= 250; ++j) {
+      const double x = 0.02 * i, y = -2.0 + 0.02 * j;
+      if ((Eigen::Vector2d(x, y) - kTrunk).norm() < 0.15) continue;
+      const double top = ground(x) + (x >= 3.0 ? kGrass : 0.0);
+      pts.emplace_back(x, y, top + 0.01 * test::gaussian(seed));
+    }
+  }
+  for (const auto& p : test::trunk(kTrunk.x(), kTrunk.y(), 0.15, ground(kTrunk.x()), ground(kTrunk.x()) + 3.0, 0.02))
+    pts.push_back(p);
+  return std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(pts));
+}
+
+std::vector<Pose> drive(double from, double to) {
+  const Eigen::Vector3d n = Eigen::Vector3d(-kSlope, 0.0, 1.0).normalized();
+  const Eigen::Vector3d forward = Eigen::Vector3d(1.0, 0.0, kSlope).normalized();
+  Eigen::Matrix3d r;
+  r << forward, n.cross(forward), n;
+  std::vector<Pose> poses;
+  for (double x = from; x <= to + 1e-9; x += 0.05) {
+    Pose p;
+    p.t = x;
+    p.position = Eigen::Vector3d(x, 0.0, ground(x)) + kBase * n;
+    p.orientation = Eigen::Quaterniond(r);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+EstimatorParameters parameters(EstimatorMode mode) {
+  EstimatorParameters p;
+  p.mode = mode;
+  p.base_height = kBase;
+  return p;
+}
+
+class SPlaneEstimatorTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { map_ = fieldMap(); }
+  static void TearDownTestSuite() { map_.reset(); }
+  static std::shared_ptr<const PointCloudMap> map_;
+};
+std::shared_ptr<const PointCloudMap> SPlaneEstimatorTest::map_;
+
+TEST_F(SPlaneEstimatorTest, FindsTheGroundUnderGrass) {
+  const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
+  const SPlaneEstimator pf(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPf));
+  for (double x : {4.0, 5.0, 6.0, 8.5}) {
+    for (double y : {-1.0, 0.5, 1.0}) {
+      const TerrainEstimate e = pe.estimate(x, y);
+      ASSERT_TRUE(e.has_surface) << x << " " << y;
+      EXPECT_NEAR(e.support.z, ground(x), 0.03) << x << " " << y;
+      EXPECT_NEAR(e.support.pitch, -std::atan(kSlope), 2.0 * M_PI / 180) << x << " " << y;
+      EXPECT_NEAR(e.vegetation_height, kGrass, 0.03);
+      EXPECT_FALSE(e.obstacle) << x << " " << y;
+      EXPECT_TRUE(e.traversable()) << x << " " << y << " tau " << e.traversability;
+      EXPECT_NEAR(pf.estimate(x, y).support.z, ground(x) + kGrass, 0.03) << "pf takes the grass top as ground";
+    }
+  }
+}
+
+TEST_F(SPlaneEstimatorTest, TrunkAndItsSurroundingsAreObstacles) {
+  const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
+  for (double dx : {-0.25, -0.1, 0.0, 0.1, 0.2, 0.25}) {
+    for (double dy : {-0.2, 0.0, 0.25}) {
+      if (std::hypot(dx, dy) > 0.15 + 0.15 - 0.02) continue;  // the disc must reach the trunk
+      const TerrainEstimate e = pe.estimate(kTrunk.x() + dx, kTrunk.y() + dy);
+      EXPECT_TRUE(e.obstacle || !e.has_surface) << dx << " " << dy;
+    }
+  }
+}
+
+TEST_F(SPlaneEstimatorTest, ProprioceptionOnlySeesNoTrunk) {
+  const SPlaneEstimator pro(nullptr, drive(0.5, 9.0), parameters(EstimatorMode::kPro));
+  const TerrainEstimate e = pro.estimate(kTrunk.x(), kTrunk.y());
+  EXPECT_TRUE(e.has_surface);
+  EXPECT_FALSE(e.obstacle);
+  EXPECT_NEAR(pro.estimate(5.0, 0.0).support.z, ground(5.0), 0.01);
+}
+
+TEST_F(SPlaneEstimatorTest, CachedAnswersAreIdenticalAndThreadsAgree) {
+  const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
+  std::vector<Eigen::Vector2d> queries;
+  for (int i = 0; i < 200; ++i) queries.emplace_back(0.3 + 0.047 * i, -1.5 + 0.0151 * i);
+  auto run = [&](std::vector<double>& out) {
+    for (const auto& q : queries) out.push_back(pe.estimate(q.x(), q.y()).support.z);
+  };
+  std::vector<double> a, b;
+  std::thread t1(run, std::ref(a)), t2(run, std::ref(b));
+  t1.join();
+  t2.join();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const TerrainEstimate fresh = pe.compute(queries[i].x(), queries[i].y());
+    EXPECT_EQ(a[i], b[i]);
+    EXPECT_EQ(a[i], fresh.support.z);
+  }
+}
+
+TEST_F(SPlaneEstimatorTest, UpdatingTheTrajectoryRefits) {
+  SPlaneEstimator pe(map_, drive(0.5, 4.0), parameters(EstimatorMode::kPe));
+  const double before = pe.estimate(8.5, 0.0).pro.var_z;
+  pe.updateTrajectory(drive(4.05, 9.0));
+  const double after = pe.estimate(8.5, 0.0).pro.var_z;
+  EXPECT_LT(after, 0.1 * before) << "the robot has now been there";
+}
+
+TEST_F(SPlaneEstimatorTest, OutsideTheMapHasNoSurface) {
+  const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
+  EXPECT_FALSE(pe.estimate(50.0, 50.0).has_surface);
+  EXPECT_FALSE(pe.estimate(NAN, 0.0).has_surface);
+}
+
+TEST_F(SPlaneEstimatorTest, BadConstructionIsAClearError) {
+  EXPECT_THROW(SPlaneEstimator(nullptr, drive(0.5, 9.0), parameters(EstimatorMode::kPe)), InputError);
+  EXPECT_THROW(SPlaneEstimator(map_, {}, parameters(EstimatorMode::kPe)), InputError);
+  EstimatorParameters bad = parameters(EstimatorMode::kPe);
+  bad.surf.radius = -1.0;
+  EXPECT_THROW(SPlaneEstimator(map_, drive(0.5, 9.0), bad), InputError);
+}
+
+TEST_F(SPlaneEstimatorTest, ASinglePoseStillGivesFiniteEstimates) {
+  const SPlaneEstimator pe(map_, drive(5.0, 5.0), parameters(EstimatorMode::kPe));
+  const TerrainEstimate e = pe.estimate(5.5, 0.5);
+  EXPECT_TRUE(std::isfinite(e.support.z));
+  EXPECT_TRUE(std::isfinite(e.traversability));
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
