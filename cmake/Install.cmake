@@ -8,6 +8,7 @@ install(TARGETS pe_rrtstar_core pe_rrtstar_ompl EXPORT pe_rrtstarTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS perrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS pe_rrtstar_planners LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pe_rrtstar/plugins)
 install(DIRECTORY include/pe_rrtstar ompl_plugins/include/pe_rrtstar
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/pe_rrtstar/version.h

@@ -1,0 +1,114 @@
+#pragma once
+/// \file
+/// PE-RRT* (paper Alg. 1): Informed RRT* with S-Plane estimation, ObsCheck, PurnBranch and
+/// InflationCheck inside the tree expansion.
+
+#include "pe_rrtstar/estimation/terrain_estimate.h"
+#include "pe_rrtstar/ompl/obstacle_set.h"
+
+#include <Eigen/Core>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pe_rrtstar::ompl_layer {
+
+/// PE-RRT* over a 2D (x, y) RealVectorStateSpace, metres.
+///
+/// Each iteration samples (goal-biased; in the informed ellipse of the best cost once a
+/// solution exists), steers at most `range` metres from the nearest node, and estimates the
+/// new 2D node with the planner's TerrainEstimator. An obstacle estimate triggers PurnBranch
+/// (every non-start node within `inflation_radius` metres (2D) is removed with its whole
+/// subtree) and joins the ObstacleSet; otherwise the node is rejected if it lies within
+/// `inflation_radius` of a known obstacle (InflationCheck), has τ >= 1 or fails the space's
+/// validity checker (body check). A surviving node gets the cheapest parent among its
+/// neighbours (cost parent→new with τ(new)), and rewires them (cost new→neighbour with
+/// τ(neighbour)); nodes in the goal region become goal motions. Edges are checked with the
+/// space's motion validator.
+///
+/// Uses the problem's optimisation objective (a TraversabilityObjective normally; its
+/// estimator and the validity checker's should be this planner's). Tree pruning, pruned
+/// measure and new-state rejection of RRT* are off: RRTstar::solutionHeuristic bounds the
+/// cost-to-come with motionCost, which with d/(1−τ) is not a lower bound. Informed sampling
+/// stays (it bounds with 2D length, which is admissible).
+///
+/// Parameters (by name, ParamSet): range [0, 10000] m (0: automatic), goal_bias [0, 1],
+/// rewire_factor [1, 2], use_k_nearest {0,1}, number_sampling_attempts [10, 100000],
+/// informed_sampling {0,1}, inflation_radius [0, 10] m. Setters are order-independent.
+/// Progress properties: "best cost REAL", "iterations INTEGER", "obstacles INTEGER",
+/// "pruned nodes INTEGER". Reproducible under ompl::RNG::setSeed when the estimator is
+/// deterministic. clear() forgets the tree and the obstacles.
+class PERRTstar : public ompl::geometric::InformedRRTstar {
+ public:
+  /// `obstacles` null: setup() takes the validity checker's ObstacleSet if it is a
+  /// TerrainValidityChecker, else creates one. \throws InputError if estimator is null.
+  PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const TerrainEstimator> estimator,
+            std::shared_ptr<ObstacleSet> obstacles = nullptr, const std::string& name = "PERRTstar");
+  ~PERRTstar() override = default;
+
+  using ompl::base::Planner::solve;
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void setup() override;
+  void clear() override;
+
+  /// Inflation radius r, metres, >= 0 (default 0.25). \throws InputError if negative.
+  void setInflationRadius(double radius);
+  double getInflationRadius() const { return inflation_radius_; }
+
+  std::size_t numObstacles() const { return obstacles_ ? obstacles_->size() : 0; }
+  std::size_t numPrunedNodes() const { return pruned_nodes_.load(); }
+  const std::shared_ptr<ObstacleSet>& obstacles() const { return obstacles_; }
+  const std::shared_ptr<const TerrainEstimator>& estimator() const { return estimator_; }
+
+ protected:
+  /// Frees a Motion (state, then motion) allocated with `new Motion(si)`.
+  struct MotionDeleter {
+    const ompl::base::SpaceInformation* si = nullptr;
+    void operator()(Motion* m) const;
+  };
+  using MotionPtr = std::unique_ptr<Motion, MotionDeleter>;
+  MotionPtr makeMotion() const;
+
+  /// PurnBranch around the 2D point `centre`: removes every non-start motion within
+  /// inflation_radius (2D) with its subtree, keeping the tree, nn_, goalMotions_,
+  /// bestGoalMotion_ and bestCost_ consistent: dead subtree roots are detached from their
+  /// surviving parents; each dead motion is removed from nn_, and if any remove() fails
+  /// (GNAT, equal distances) or nn_'s size differs from the live tree's, nn_ is rebuilt
+  /// from the live tree; dead goal motions are erased, the best goal motion re-chosen (the
+  /// problem's solutions are cleared if it died); states then motions are freed.
+  /// Returns how many motions were removed.
+  std::size_t purnBranch(const Eigen::Vector2d& centre);
+
+  /// Best goal motion from goalMotions_ (bestCost_ infinite and the problem's solutions
+  /// cleared if none remains).
+  void updateBestGoalMotion();
+
+ private:
+  struct Scratch;
+  void addStartMotions();
+  bool allocateSamplers();
+  bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
+  void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
+  Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) const;
+  void rewire(Motion* motion, const std::vector<Motion*>& neighbours);
+  bool isStartMotion(const Motion* m) const;
+  std::vector<Motion*> collectSubtrees(const std::vector<Motion*>& roots) const;
+  std::vector<Motion*> liveMotions() const;
+  void removeFromNearestNeighbors(const std::vector<Motion*>& dead);
+  ompl::base::PlannerStatus reportSolution();
+  std::shared_ptr<ompl::geometric::PathGeometric> pathTo(const Motion* end) const;
+
+  std::shared_ptr<const TerrainEstimator> estimator_;
+  std::shared_ptr<ObstacleSet> obstacles_;
+  double inflation_radius_ = 0.25;
+  std::atomic<std::size_t> pruned_nodes_{0};
+};
+
+}  // namespace pe_rrtstar::ompl_layer

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Edge validation on estimated terrain at a fixed spatial resolution.
+
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+
+#include <ompl/base/MotionValidator.h>
+
+#include <memory>
+#include <utility>
+
+namespace pe_rrtstar::ompl_layer {
+
+/// MotionValidator for the 2D (x, y) space: checks the straight segment s1→s2 at points at
+/// most `resolution` metres apart (tie it to the Surf-Plane radius: consecutive checks then
+/// cover the segment with overlapping planes), s2 included, s1 assumed valid as OMPL's
+/// contract says. Interior points and s2 are checked with the body heading along the motion
+/// (TerrainValidityChecker::isValid(state, yaw)). Thread-safe; it does not update OMPL's
+/// valid/invalid motion counters (they are unsynchronised).
+class TerrainMotionValidator : public ompl::base::MotionValidator {
+ public:
+  /// \throws InputError if checker is null or resolution is not finite and > 0.
+  TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                         std::shared_ptr<const TerrainValidityChecker> checker, double resolution = 0.15);
+
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  /// On failure, lastValid gets the last valid state (if non-null) and the time in [0, 1).
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& lastValid) const override;
+
+  double resolution() const { return resolution_; }
+
+ private:
+  /// Index of the first invalid check point in 1..n (n = number of steps), or 0 if none.
+  unsigned int firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int& steps) const;
+
+  std::shared_ptr<const TerrainValidityChecker> checker_;
+  double resolution_;
+};
+
+}  // namespace pe_rrtstar::ompl_layer

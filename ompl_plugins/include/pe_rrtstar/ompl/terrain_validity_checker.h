@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// State validity on estimated terrain: surface, obstacle, τ, inflation and the robot body.
+
+#include "pe_rrtstar/estimation/terrain_estimate.h"
+#include "pe_rrtstar/map/point_cloud_map.h"
+#include "pe_rrtstar/ompl/obstacle_set.h"
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include <memory>
+#include <vector>
+
+namespace pe_rrtstar::ompl_layer {
+
+/// The robot body and the rigid-point test (all lengths in metres).
+struct RobotBodyOptions {
+  double length = 0.6;   ///< Along the heading.
+  double width = 0.4;    ///< Across the heading.
+  double height = 0.3;   ///< Above the S-Plane; points higher than this pass over the body.
+  /// Map points more than h_crit above the S-Plane are rigid (vegetation below it is
+  /// penetrable). Keep it equal to the estimator's TraversabilityModel::h_crit.
+  double h_crit = 0.25;
+  double point_radius = 0.01;   ///< Radius of the sphere standing for one rigid map point.
+  unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
+  bool enabled = true;          ///< False skips the body check (also skipped without a map).
+
+  /// \throws InputError naming the first invalid field and value.
+  void validate() const;
+};
+
+/// StateValidityChecker over a 2D RealVectorStateSpace (x, y metres, input frame).
+///
+/// A state is valid when its TerrainEstimate has a surface, is no obstacle, has τ < 1,
+/// lies farther than the inflation radius from every obstacle of the shared ObstacleSet,
+/// and the robot body hits no rigid point. The body is a length × width × height box whose
+/// bottom rests on the S-Plane: centre at (x, y, z_S) + n·height/2 with n the S-Plane normal,
+/// rotated by the heading about n. Rigid points are map points within the box's
+/// circumscribed footprint circle that stand more than h_crit above the S-Plane; only when
+/// some exist (rare) are FCL objects built and the box tested against a small sphere per
+/// point. isValid(state) is yaw-independent and conservative: it requires every one of
+/// `yaw_samples` headings to be collision-free (the robot may turn in place there);
+/// isValid(state, yaw) tests one heading (used along motions).
+///
+/// clearance(state) is the 2D distance in metres from the state to the nearest known
+/// obstacle centre (nothing subtracted: not the inflation radius, not the body), or
+/// kNoObstacleClearance when no obstacle is known. Thread-safe: no mutable state; the
+/// estimator, map and ObstacleSet are thread-safe.
+class TerrainValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  /// Clearance reported when no obstacle is known, metres.
+  static constexpr double kNoObstacleClearance = 1e6;
+
+  /// `map` may be null (no body check). \throws InputError if estimator or obstacles is
+  /// null or the body options are invalid.
+  TerrainValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                         std::shared_ptr<const TerrainEstimator> estimator,
+                         std::shared_ptr<ObstacleSet> obstacles, const RobotBodyOptions& body = {},
+                         std::shared_ptr<const PointCloudMap> map = nullptr);
+
+  bool isValid(const ompl::base::State* state) const override;
+  /// Validity with the body at heading `yaw` (rad, about the S-Plane normal).
+  bool isValid(const ompl::base::State* state, double yaw) const;
+  double clearance(const ompl::base::State* state) const override;
+
+  /// Terrain checks only (surface, obstacle, τ, inflation) of an estimate.
+  bool terrainAdmissible(const TerrainEstimate& e) const;
+  /// True if the body posed on e's S-Plane at one of `yaws` hits a rigid map point.
+  bool bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const;
+
+  const std::shared_ptr<const TerrainEstimator>& estimator() const { return estimator_; }
+  const std::shared_ptr<ObstacleSet>& obstacles() const { return obstacles_; }
+  const std::shared_ptr<const PointCloudMap>& map() const { return map_; }
+  const RobotBodyOptions& body() const { return body_; }
+
+ private:
+  bool checkState(const ompl::base::State* state, const std::vector<double>& yaws) const;
+  std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
+
+  std::shared_ptr<const TerrainEstimator> estimator_;
+  std::shared_ptr<ObstacleSet> obstacles_;
+  RobotBodyOptions body_;
+  std::shared_ptr<const PointCloudMap> map_;
+  std::vector<double> all_yaws_;
+};
+
+}  // namespace pe_rrtstar::ompl_layer

@@ -1,0 +1,374 @@
+#include "pe_rrtstar/ompl/perrtstar.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <unordered_set>
+#include <utility>
+
+namespace pe_rrtstar::ompl_layer {
+namespace {
+
+Eigen::Vector2d xy(const ompl::base::State* state) {
+  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1]};
+}
+
+void setXY(ompl::base::State* state, const Eigen::Vector2d& p) {
+  auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  s->values[0] = p.x();
+  s->values[1] = p.y();
+}
+
+}  // namespace
+
+/// Per-solve scratch: a probe motion for nearest-neighbour queries and reusable buffers.
+struct PERRTstar::Scratch {
+  MotionPtr probe;
+  std::vector<Motion*> neighbours;
+  std::vector<ompl::base::Cost> inc_costs;
+  std::vector<ompl::base::Cost> costs;
+  std::vector<std::size_t> order;
+};
+
+void PERRTstar::MotionDeleter::operator()(Motion* m) const {
+  if (m == nullptr) return;
+  if (si != nullptr && m->state != nullptr) si->freeState(m->state);
+  delete m;
+}
+
+PERRTstar::MotionPtr PERRTstar::makeMotion() const { return MotionPtr(new Motion(si_), MotionDeleter{si_.get()}); }
+
+PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const TerrainEstimator> estimator,
+                     std::shared_ptr<ObstacleSet> obstacles, const std::string& name)
+    : ompl::geometric::InformedRRTstar(si), estimator_(std::move(estimator)), obstacles_(std::move(obstacles)) {
+  if (!estimator_) throw InputError(name + ": the terrain estimator is null");
+  setName(name);
+  // RRTstar's pruning bounds the cost-to-come with motionCost (not admissible for d/(1-tau)).
+  setTreePruning(false);
+  setPrunedMeasure(false);
+  setNewStateRejection(false);
+  setSampleRejection(false);
+  setInformedSampling(true);
+  setAdmissibleCostToCome(true);
+  // Parameters this solve() does not honour.
+  params_.remove("delay_collision_checking");
+  params_.remove("prune_threshold");
+  params_.remove("ordered_sampling");
+  params_.remove("ordering_batch_size");
+  declareParam<bool>("informed_sampling", this, &PERRTstar::setInformedSampling, &PERRTstar::getInformedSampling,
+                     "0,1");
+  declareParam<double>("inflation_radius", this, &PERRTstar::setInflationRadius, &PERRTstar::getInflationRadius,
+                       "0.:0.05:10.");
+  addPlannerProgressProperty("obstacles INTEGER", [this] { return std::to_string(numObstacles()); });
+  addPlannerProgressProperty("pruned nodes INTEGER", [this] { return std::to_string(numPrunedNodes()); });
+}
+
+void PERRTstar::setInflationRadius(double radius) {
+  if (!(radius >= 0.0) || !std::isfinite(radius))
+    throw InputError(getName() + ": inflation_radius must be finite and >= 0 m (got " + std::to_string(radius) + ")");
+  inflation_radius_ = radius;
+  if (obstacles_) obstacles_->setInflationRadius(radius);
+}
+
+void PERRTstar::setup() {
+  ompl::geometric::InformedRRTstar::setup();
+  const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si_->getStateValidityChecker());
+  if (!obstacles_) obstacles_ = checker ? checker->obstacles() : std::make_shared<ObstacleSet>(inflation_radius_);
+  obstacles_->setInflationRadius(inflation_radius_);
+  if (!checker) {
+    OMPL_WARN("%s: the validity checker is not a TerrainValidityChecker; it does not see the obstacle set.",
+              getName().c_str());
+  } else {
+    if (checker->obstacles() != obstacles_)
+      OMPL_WARN("%s: the validity checker uses another obstacle set than the planner.", getName().c_str());
+    if (checker->estimator() != estimator_)
+      OMPL_WARN("%s: the validity checker uses another terrain estimator than the planner.", getName().c_str());
+  }
+}
+
+void PERRTstar::clear() {
+  ompl::geometric::InformedRRTstar::clear();
+  if (obstacles_) obstacles_->clear();
+  pruned_nodes_ = 0;
+}
+
+bool PERRTstar::isStartMotion(const Motion* m) const {
+  return std::find(startMotions_.begin(), startMotions_.end(), m) != startMotions_.end();
+}
+
+void PERRTstar::addStartMotions() {
+  if (!pis_.haveMoreStartStates()) return;
+  const ompl::base::Goal* goal = pdef_->getGoal().get();
+  while (const ompl::base::State* st = pis_.nextStart()) {
+    MotionPtr motion = makeMotion();
+    si_->copyState(motion->state, st);
+    motion->cost = opt_->identityCost();
+    motion->inGoal = goal->isSatisfied(motion->state);
+    Motion* raw = motion.release();  // owned by the tree from here on (freed by RRTstar::freeMemory)
+    nn_->add(raw);
+    startMotions_.push_back(raw);
+    if (raw->inGoal) goalMotions_.push_back(raw);
+  }
+  infSampler_.reset();  // the informed set depends on the starts
+}
+
+bool PERRTstar::allocateSamplers() {
+  if (!sampler_) sampler_ = si_->allocStateSampler();
+  if (useInformedSampling_ && !infSampler_) {
+    try {
+      infSampler_ = opt_->allocInformedStateSampler(pdef_, numSampleAttempts_);
+    } catch (const ompl::Exception& e) {
+      OMPL_WARN("%s: no informed sampler for this problem (%s); sampling uniformly.", getName().c_str(), e.what());
+      useInformedSampling_ = false;
+    }
+  }
+  return static_cast<bool>(sampler_);
+}
+
+bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s) {
+  if (goal_s != nullptr && goalMotions_.size() < goal_s->maxSampleCount() && rng_.uniform01() < goalBias_ &&
+      goal_s->canSample()) {
+    goal_s->sampleGoal(state);
+    return true;
+  }
+  if (useInformedSampling_ && bestGoalMotion_ != nullptr && infSampler_ && opt_->isFinite(bestCost_))
+    return infSampler_->sampleUniform(state, bestCost_);
+  sampler_->sampleUniform(state);
+  return true;
+}
+
+ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationCondition& ptc) {
+  if (!pdef_ || !pdef_->getGoal()) {
+    OMPL_ERROR("%s: no problem definition or goal", getName().c_str());
+    return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  if (!isSetup()) setup();
+  checkValidity();
+  addStartMotions();
+  if (nn_->size() == 0) {
+    OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+    return ompl::base::PlannerStatus::INVALID_START;
+  }
+  if (!allocateSamplers()) return ompl::base::PlannerStatus::ABORT;
+  updateBestGoalMotion();
+  auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(pdef_->getGoal().get());
+
+  Scratch scratch{makeMotion(), {}, {}, {}, {}};
+  const MotionPtr target = makeMotion();
+  const MotionPtr steer = makeMotion();  // only its state is used
+  while (!ptc && !opt_->isSatisfied(bestCost_)) {
+    ++iterations_;
+    if (!sample(target->state, goal_s)) continue;
+    Motion* nearest = nn_->nearest(target.get());
+    const double d = si_->distance(nearest->state, target->state);
+    if (!(d > 0.0)) continue;
+    const ompl::base::State* candidate = target->state;
+    if (d > maxDistance_) {
+      si_->getStateSpace()->interpolate(nearest->state, target->state, maxDistance_ / d, steer->state);
+      candidate = steer->state;
+    }
+    extend(candidate, nearest, scratch);
+  }
+  return reportSolution();
+}
+
+void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) {
+  const Eigen::Vector2d p = xy(candidate);
+  const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
+  if (!e.has_surface) return;
+  if (e.obstacle) {  // ObsCheck
+    pruned_nodes_ += purnBranch(p);
+    obstacles_->add(p.x(), p.y());
+    return;
+  }
+  if (obstacles_->inInflation(p.x(), p.y())) return;  // InflationCheck
+  if (!(e.traversability < 1.0)) return;               // TraEvaluation
+  if (!si_->isValid(candidate)) return;                // body and the checker's own rules
+  Motion* parent = chooseParent(candidate, nearest, scratch);
+  if (parent == nullptr) return;
+
+  MotionPtr owned = makeMotion();
+  si_->copyState(owned->state, candidate);
+  Motion* motion = owned.release();  // owned by the tree from here on
+  motion->parent = parent;
+  motion->incCost = opt_->motionCost(parent->state, motion->state);
+  motion->cost = opt_->combineCosts(parent->cost, motion->incCost);
+  nn_->add(motion);
+  parent->children.push_back(motion);
+  rewire(motion, scratch.neighbours);
+  if (pdef_->getGoal()->isSatisfied(motion->state)) {
+    motion->inGoal = true;
+    goalMotions_.push_back(motion);
+  }
+  updateBestGoalMotion();
+}
+
+PERRTstar::Motion* PERRTstar::chooseParent(const ompl::base::State* candidate, Motion* nearest,
+                                          Scratch& scratch) const {
+  si_->copyState(scratch.probe->state, candidate);
+  getNeighbors(scratch.probe.get(), scratch.neighbours);
+  auto& nbh = scratch.neighbours;
+  if (std::find(nbh.begin(), nbh.end(), nearest) == nbh.end()) nbh.push_back(nearest);
+  scratch.inc_costs.resize(nbh.size());
+  scratch.costs.resize(nbh.size());
+  for (std::size_t i = 0; i < nbh.size(); ++i) {
+    scratch.inc_costs[i] = opt_->motionCost(nbh[i]->state, candidate);
+    scratch.costs[i] = opt_->combineCosts(nbh[i]->cost, scratch.inc_costs[i]);
+  }
+  scratch.order.resize(nbh.size());
+  std::iota(scratch.order.begin(), scratch.order.end(), std::size_t{0});
+  std::stable_sort(scratch.order.begin(), scratch.order.end(), [&](std::size_t a, std::size_t b) {
+    return opt_->isCostBetterThan(scratch.costs[a], scratch.costs[b]);
+  });
+  const double reach = maxDistance_ * (1.0 + 1e-9);
+  for (const std::size_t i : scratch.order) {
+    if (!opt_->isFinite(scratch.costs[i])) break;
+    Motion* m = nbh[i];
+    if ((m == nearest || si_->distance(m->state, candidate) <= reach) && si_->checkMotion(m->state, candidate))
+      return m;
+  }
+  return nullptr;
+}
+
+void PERRTstar::rewire(Motion* motion, const std::vector<Motion*>& neighbours) {
+  const double reach = maxDistance_ * (1.0 + 1e-9);
+  for (Motion* n : neighbours) {
+    if (n == motion->parent || n->parent == nullptr) continue;  // never give a start a parent
+    if (si_->distance(motion->state, n->state) > reach) continue;
+    const ompl::base::Cost inc = opt_->motionCost(motion->state, n->state);  // τ of the neighbour
+    const ompl::base::Cost through = opt_->combineCosts(motion->cost, inc);
+    if (!opt_->isCostBetterThan(through, n->cost)) continue;
+    if (!si_->checkMotion(motion->state, n->state)) continue;
+    removeFromParent(n);
+    n->parent = motion;
+    n->incCost = inc;
+    n->cost = through;
+    motion->children.push_back(n);
+    updateChildCosts(n);
+  }
+}
+
+void PERRTstar::updateBestGoalMotion() {
+  Motion* best = nullptr;
+  for (Motion* m : goalMotions_)
+    if (best == nullptr || opt_->isCostBetterThan(m->cost, best->cost)) best = m;
+  const bool lost = bestGoalMotion_ != nullptr && best == nullptr;
+  bestGoalMotion_ = best;
+  bestCost_ = best != nullptr ? best->cost : opt_->infiniteCost();
+  if (lost) pdef_->clearSolutionPaths();
+}
+
+std::vector<PERRTstar::Motion*> PERRTstar::collectSubtrees(const std::vector<Motion*>& roots) const {
+  std::vector<Motion*> dead;
+  std::unordered_set<const Motion*> seen;
+  for (Motion* root : roots) {
+    if (seen.count(root) != 0) continue;
+    std::vector<Motion*> stack{root};
+    while (!stack.empty()) {
+      Motion* m = stack.back();
+      stack.pop_back();
+      if (!seen.insert(m).second) continue;
+      dead.push_back(m);
+      for (auto it = m->children.rbegin(); it != m->children.rend(); ++it) stack.push_back(*it);
+    }
+  }
+  return dead;
+}
+
+std::vector<PERRTstar::Motion*> PERRTstar::liveMotions() const {
+  std::vector<Motion*> live;
+  std::vector<Motion*> stack(startMotions_.rbegin(), startMotions_.rend());
+  while (!stack.empty()) {
+    Motion* m = stack.back();
+    stack.pop_back();
+    live.push_back(m);
+    for (auto it = m->children.rbegin(); it != m->children.rend(); ++it) stack.push_back(*it);
+  }
+  return live;
+}
+
+void PERRTstar::removeFromNearestNeighbors(const std::vector<Motion*>& dead) {
+  bool all_removed = true;
+  for (Motion* m : dead) all_removed = nn_->remove(m) && all_removed;
+  const std::vector<Motion*> live = liveMotions();
+  if (all_removed && nn_->size() == live.size()) return;
+  // GNAT's remove can miss an element among equal distances: rebuild from the live tree.
+  nn_->clear();
+  nn_->add(live);
+}
+
+std::size_t PERRTstar::purnBranch(const Eigen::Vector2d& centre) {
+  if (!nn_ || nn_->size() == 0) return 0;
+  MotionPtr probe = makeMotion();
+  setXY(probe->state, centre);
+  std::vector<Motion*> near;
+  nn_->nearestR(probe.get(), inflation_radius_, near);
+  std::vector<Motion*> roots;
+  for (Motion* m : near)
+    if (!isStartMotion(m) && (xy(m->state) - centre).norm() <= inflation_radius_) roots.push_back(m);
+  if (roots.empty()) return 0;
+  const std::vector<Motion*> dead = collectSubtrees(roots);
+  const std::unordered_set<const Motion*> dead_set(dead.begin(), dead.end());
+  for (Motion* m : dead)
+    if (m->parent != nullptr && dead_set.count(m->parent) == 0) removeFromParent(m);
+  removeFromNearestNeighbors(dead);
+  goalMotions_.erase(std::remove_if(goalMotions_.begin(), goalMotions_.end(),
+                                    [&](const Motion* m) { return dead_set.count(m) != 0; }),
+                     goalMotions_.end());
+  if (bestGoalMotion_ != nullptr && dead_set.count(bestGoalMotion_) != 0) {
+    bestGoalMotion_ = nullptr;
+    pdef_->clearSolutionPaths();
+  }
+  updateBestGoalMotion();
+  const MotionDeleter deleter{si_.get()};
+  for (Motion* m : dead) deleter(m);
+  return dead.size();
+}
+
+std::shared_ptr<ompl::geometric::PathGeometric> PERRTstar::pathTo(const Motion* end) const {
+  std::vector<const Motion*> chain;
+  for (const Motion* m = end; m != nullptr; m = m->parent) chain.push_back(m);
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
+  return path;
+}
+
+ompl::base::PlannerStatus PERRTstar::reportSolution() {
+  if (bestGoalMotion_ != nullptr) {
+    ompl::base::PlannerSolution solution(pathTo(bestGoalMotion_));
+    solution.setPlannerName(getName());
+    solution.setOptimized(opt_, bestCost_, opt_->isSatisfied(bestCost_));
+    pdef_->addSolutionPath(solution);
+    OMPL_INFORM("%s: %u motions, %zu obstacles, best cost %.5f", getName().c_str(), nn_->size(), numObstacles(),
+                bestCost_.value());
+    return {true, false};
+  }
+  const ompl::base::Goal* goal = pdef_->getGoal().get();
+  std::vector<Motion*> motions;
+  nn_->list(motions);
+  const Motion* closest = nullptr;
+  double closest_distance = std::numeric_limits<double>::infinity();
+  for (const Motion* m : motions) {
+    if (isStartMotion(m)) continue;
+    double distance = std::numeric_limits<double>::infinity();
+    goal->isSatisfied(m->state, &distance);
+    if (distance < closest_distance) {
+      closest_distance = distance;
+      closest = m;
+    }
+  }
+  if (closest == nullptr) return ompl::base::PlannerStatus::TIMEOUT;
+  pdef_->addSolutionPath(pathTo(closest), true, closest_distance, getName());
+  return {true, true};
+}
+
+}  // namespace pe_rrtstar::ompl_layer

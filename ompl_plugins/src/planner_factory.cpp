@@ -1,0 +1,71 @@
+#include "pe_rrtstar/ompl/planner_factory.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/perrtstar.h"
+#include "pe_rrtstar/ompl/pf_rrtstar.h"
+#include "pe_rrtstar/ompl/pro_rrtstar.h"
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include <utility>
+
+namespace pe_rrtstar::ompl_layer {
+namespace {
+
+const std::shared_ptr<const TerrainEstimator>& requireEstimator(const std::string& name,
+                                                                const PlannerContext& context) {
+  if (!context.estimator) throw InputError("planner " + name + ": the planner context has no terrain estimator");
+  return context.estimator;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// PrevMap's internal checker takes the body and map of the space's checker unless the
+// context gives a map.
+ompl::base::PlannerPtr allocatePrevMap(const ompl::base::SpaceInformationPtr& si,
+                                       const std::shared_ptr<const TerrainEstimator>& estimator, PrevMapOptions options) {
+  const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si->getStateValidityChecker());
+  if (!options.map && checker) {
+    options.body = checker->body();
+    options.map = checker->map();
+  }
+  return std::make_shared<PrevMapRRTstar>(si, estimator, std::move(options));
+}
+
+}  // namespace
+
+std::vector<std::string> knownPlannerNames() {
+  return {"PERRTstar", "PFRRTstar", "ProRRTstar", "PrevMapRRTstar", "RRTstar", "InformedRRTstar", "BITstar"};
+}
+
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
+                                       const PlannerContext& context) {
+  if (!si) throw InputError("planner " + name + ": the space information is null");
+  if (name == "PERRTstar") return std::make_shared<PERRTstar>(si, requireEstimator(name, context), context.obstacles);
+  if (name == "PFRRTstar") return std::make_shared<PFRRTstar>(si, requireEstimator(name, context), context.obstacles);
+  if (name == "ProRRTstar")
+    return std::make_shared<ProRRTstar>(si, requireEstimator(name, context), context.obstacles);
+  if (name == "PrevMapRRTstar") return allocatePrevMap(si, requireEstimator(name, context), context.prev_map);
+  if (name == "RRTstar") return std::make_shared<ompl::geometric::RRTstar>(si);
+  if (name == "InformedRRTstar") {
+    auto planner = std::make_shared<ompl::geometric::InformedRRTstar>(si);
+    planner->setTreePruning(false);
+    planner->setPrunedMeasure(false);
+    return planner;
+  }
+  if (name == "BITstar") {
+    auto planner = std::make_shared<ompl::geometric::BITstar>(si);
+    planner->setUseKNearest(false);  // the r-disc version: OMPL renames a k-nearest BIT* to "kBITstar"
+    return planner;
+  }
+  throw InputError("unknown planner '" + name + "'; known planners: " + joined(knownPlannerNames()));
+}
+
+}  // namespace pe_rrtstar::ompl_layer

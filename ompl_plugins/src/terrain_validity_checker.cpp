@@ -1,0 +1,133 @@
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/plane/orientation.h"
+
+#include <fcl/narrowphase/collision.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace pe_rrtstar::ompl_layer {
+namespace {
+
+void requirePositive(const char* field, double value) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw InputError(std::string("robot body: ") + field + " must be finite and > 0 (got " + std::to_string(value) + ")");
+}
+
+Eigen::Vector2d xy(const ompl::base::State* state) {
+  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1]};
+}
+
+Eigen::Vector3d supportNormal(const TerrainEstimate& e) {
+  return normalFromRollPitch(RollPitch{e.support.roll, e.support.pitch});
+}
+
+// Orientation of the body on the plane: REP-103 roll/pitch at yaw 0, then the heading as a
+// rotation about the plane's normal (so the body's z axis stays the normal).
+Eigen::Matrix3d bodyRotation(const TerrainEstimate& e, double yaw) {
+  const Eigen::Matrix3d level = (Eigen::AngleAxisd(e.support.pitch, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(e.support.roll, Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
+  return Eigen::AngleAxisd(yaw, supportNormal(e)).toRotationMatrix() * level;
+}
+
+}  // namespace
+
+void RobotBodyOptions::validate() const {
+  requirePositive("length", length);
+  requirePositive("width", width);
+  requirePositive("height", height);
+  requirePositive("h_crit", h_crit);
+  requirePositive("point_radius", point_radius);
+  if (yaw_samples == 0) throw InputError("robot body: yaw_samples must be >= 1 (got 0)");
+}
+
+TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                                               std::shared_ptr<const TerrainEstimator> estimator,
+                                               std::shared_ptr<ObstacleSet> obstacles, const RobotBodyOptions& body,
+                                               std::shared_ptr<const PointCloudMap> map)
+    : ompl::base::StateValidityChecker(si),
+      estimator_(std::move(estimator)),
+      obstacles_(std::move(obstacles)),
+      body_(body),
+      map_(std::move(map)) {
+  if (!estimator_) throw InputError("terrain validity checker: the estimator is null");
+  if (!obstacles_) throw InputError("terrain validity checker: the obstacle set is null");
+  body_.validate();
+  const double pi = 3.14159265358979323846;
+  for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(pi * i / body_.yaw_samples);
+  specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
+}
+
+bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
+  return e.traversable() && !obstacles_->inInflation(e.x, e.y);
+}
+
+bool TerrainValidityChecker::isValid(const ompl::base::State* state) const { return checkState(state, all_yaws_); }
+
+bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw) const {
+  return checkState(state, {yaw});
+}
+
+bool TerrainValidityChecker::checkState(const ompl::base::State* state, const std::vector<double>& yaws) const {
+  if (!si_->satisfiesBounds(state)) return false;
+  const Eigen::Vector2d p = xy(state);
+  if (!p.allFinite()) return false;
+  const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
+  return terrainAdmissible(e) && !bodyCollides(e, yaws);
+}
+
+double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
+  const Eigen::Vector2d p = xy(state);
+  const double d = obstacles_->nearestDistance(p.x(), p.y());
+  return std::isfinite(d) ? d : kNoObstacleClearance;
+}
+
+std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
+  std::vector<Eigen::Vector3d> rigid;
+  if (!body_.enabled || !map_ || map_->empty()) return rigid;
+  const double footprint = 0.5 * std::hypot(body_.length, body_.width) + body_.point_radius;
+  std::vector<Eigen::Vector3f> candidates;
+  map_->cylinderQuery(e.x, e.y, footprint, candidates);
+  const Eigen::Vector3d n = supportNormal(e);
+  const Eigen::Vector3d centre(e.x, e.y, e.support.z);
+  for (const auto& local : candidates) {
+    const Eigen::Vector3d p = map_->toInput(local);
+    const double h = n.dot(p - centre);  // height above the S-Plane
+    if (h > body_.h_crit && h < body_.height + body_.point_radius) rigid.push_back(p);
+  }
+  return rigid;
+}
+
+bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {
+  const std::vector<Eigen::Vector3d> rigid = rigidPoints(e);
+  if (rigid.empty()) return false;  // the common case: no FCL object is built
+  const fcl::Boxd box(body_.length, body_.width, body_.height);
+  const fcl::Sphered sphere(body_.point_radius);
+  const Eigen::Vector3d n = supportNormal(e);
+  const Eigen::Vector3d centre = Eigen::Vector3d(e.x, e.y, e.support.z) + n * (0.5 * body_.height);
+  const fcl::CollisionRequestd request;
+  for (const double yaw : yaws) {
+    fcl::Transform3d box_pose = fcl::Transform3d::Identity();
+    box_pose.linear() = bodyRotation(e, yaw);
+    box_pose.translation() = centre;
+    for (const auto& p : rigid) {
+      fcl::Transform3d point_pose = fcl::Transform3d::Identity();
+      point_pose.translation() = p;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&box, box_pose, &sphere, point_pose, request, result) > 0) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace pe_rrtstar::ompl_layer

@@ -1,0 +1,189 @@
+#include "analytic_terrain.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/map/point_cloud_map.h"
+#include "pe_rrtstar/ompl/obstacle_set.h"
+#include "pe_rrtstar/ompl/terrain_motion_validator.h"
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/RandomNumbers.h>
+
+#include <thread>
+#include <vector>
+
+namespace pe_rrtstar {
+namespace {
+
+using ompl_layer::ObstacleSet;
+using ompl_layer::TerrainValidityChecker;
+
+TEST(CheckerObstacleSet, InflationAndNearestDistance) {
+  ObstacleSet set(0.25, 0.1);
+  EXPECT_FALSE(set.inInflation(0.0, 0.0));
+  EXPECT_TRUE(std::isinf(set.nearestDistance(0.0, 0.0)));
+  set.add(1.0, 1.0);
+  set.add(-3.0, 2.0);
+  EXPECT_EQ(set.size(), 2u);
+  EXPECT_TRUE(set.inInflation(1.2, 1.0));
+  EXPECT_FALSE(set.inInflation(1.3, 1.0));
+  EXPECT_TRUE(set.inInflation(-3.0, 2.25));
+  EXPECT_NEAR(set.nearestDistance(1.0, 0.0), 1.0, 1e-12);
+  set.setInflationRadius(0.5);
+  EXPECT_TRUE(set.inInflation(1.3, 1.3));
+  set.clear();
+  EXPECT_EQ(set.size(), 0u);
+  EXPECT_FALSE(set.inInflation(1.0, 1.0));
+  EXPECT_THROW(ObstacleSet(-1.0), InputError);
+  EXPECT_THROW(ObstacleSet(0.25, 0.0), InputError);
+  EXPECT_THROW(set.setInflationRadius(-0.1), InputError);
+}
+
+TEST(CheckerObstacleSet, GridQueryAgreesWithLinearScan) {
+  ObstacleSet set(0.3, 0.2);
+  ompl::RNG rng(11);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 300; ++i) {
+    pts.emplace_back(rng.uniformReal(-5, 5), rng.uniformReal(-5, 5));
+    set.add(pts.back().x(), pts.back().y());
+  }
+  for (int q = 0; q < 2000; ++q) {
+    const Eigen::Vector2d p(rng.uniformReal(-6, 6), rng.uniformReal(-6, 6));
+    bool expected = false;
+    for (const auto& o : pts) expected = expected || (o - p).norm() <= 0.3;
+    ASSERT_EQ(set.inInflation(p.x(), p.y()), expected) << p.transpose();
+  }
+}
+
+class TerrainChecker : public ::testing::Test {
+ protected:
+  std::shared_ptr<test::AnalyticTerrain> terrain = test::wallTerrain();
+  test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}};
+};
+
+TEST_F(TerrainChecker, TerrainRules) {
+  const auto& c = *scene.checker;
+  EXPECT_TRUE(c.isValid(scene.state(1.0, 1.0).get()));
+  EXPECT_FALSE(c.isValid(scene.state(5.0, 1.0).get()));   // obstacle
+  EXPECT_FALSE(c.isValid(scene.state(10.5, 1.0).get()));  // outside the bounds / no surface
+  terrain->grass_lo = {2.0, 2.0};
+  terrain->grass_hi = {3.0, 3.0};
+  terrain->grass_tau = 0.97;  // τ = slope part (0.048) + 0.97 >= 1
+  EXPECT_FALSE(c.isValid(scene.state(2.5, 2.5).get()));
+  terrain->grass_tau = 0.3;
+  EXPECT_TRUE(c.isValid(scene.state(2.5, 2.5).get()));
+  scene.obstacles->add(1.5, 1.0);  // InflationCheck against known obstacles only
+  EXPECT_FALSE(c.isValid(scene.state(1.3, 1.0).get()));
+  EXPECT_TRUE(c.isValid(scene.state(1.2, 1.0).get()));
+}
+
+TEST_F(TerrainChecker, ClearanceIsDistanceToNearestKnownObstacle) {
+  const auto& c = *scene.checker;
+  EXPECT_EQ(c.clearance(scene.state(1.0, 1.0).get()), TerrainValidityChecker::kNoObstacleClearance);
+  scene.obstacles->add(4.0, 1.0);
+  scene.obstacles->add(1.0, 4.0);
+  EXPECT_NEAR(c.clearance(scene.state(1.0, 1.0).get()), 3.0, 1e-12);
+  EXPECT_NEAR(c.clearance(scene.state(3.0, 1.0).get()), 1.0, 1e-12);
+}
+
+TEST_F(TerrainChecker, MotionValidatorStopsAtTheWall) {
+  const auto mv = scene.si->getMotionValidator();
+  auto a = scene.state(4.0, 1.0);
+  auto b = scene.state(6.0, 1.0);
+  auto c = scene.state(4.0, 5.0);
+  EXPECT_FALSE(mv->checkMotion(a.get(), b.get()));
+  EXPECT_TRUE(mv->checkMotion(a.get(), c.get()));
+  ompl::base::ScopedState<> last(scene.si->getStateSpace());
+  std::pair<ompl::base::State*, double> lv{last.get(), 0.0};
+  EXPECT_FALSE(mv->checkMotion(a.get(), b.get(), lv));
+  EXPECT_GT(lv.second, 0.0);
+  // The discs at y = 0.8 and 1.2 (r = 0.3) close the line y = 1 from x = 5 − √0.05 ≈ 4.776.
+  EXPECT_GT(last[0], 4.7);
+  EXPECT_LT(last[0], 4.7764);
+  EXPECT_THROW(ompl_layer::TerrainMotionValidator(scene.si, scene.checker, 0.0), InputError);
+}
+
+// A flat map with a trunk at (2, 2): rigid points higher than h_crit within the body.
+class BodyChecker : public ::testing::Test {
+ protected:
+  BodyChecker() {
+    auto pts = test::tiltedPlane(2.0, 2.0, 2.0, 0.05, 0.0, 0.0, 0.0);
+    const auto trunk = test::trunk(2.0, 2.0, 0.05, 0.0, 1.0, 0.02);
+    pts.insert(pts.end(), trunk.begin(), trunk.end());
+    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+    terrain->lo = {0.0, 0.0};
+    terrain->hi = {4.0, 4.0};
+    terrain->gx = 0.0;
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 4.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+    checker = std::make_shared<TerrainValidityChecker>(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  }
+  ompl::base::ScopedState<> state(double x, double y) const {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    s[0] = x;
+    s[1] = y;
+    return s;
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<PointCloudMap> map;
+  ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.3 m
+  ompl::base::SpaceInformationPtr si;
+  std::shared_ptr<TerrainValidityChecker> checker;
+};
+
+TEST_F(BodyChecker, RigidPointsInsideTheBodyMakeTheStateInvalid) {
+  EXPECT_TRUE(checker->isValid(state(0.8, 0.8).get()));
+  EXPECT_FALSE(checker->isValid(state(2.1, 2.0).get()));
+  // 0.3 m away along x: the box touches the trunk at yaw 0 but not at yaw 90°.
+  EXPECT_FALSE(checker->isValid(state(2.3, 2.0).get(), 0.0));
+  EXPECT_TRUE(checker->isValid(state(2.3, 2.0).get(), 1.5707963267948966));
+  EXPECT_FALSE(checker->isValid(state(2.3, 2.0).get()));  // some yaw collides
+  EXPECT_TRUE(checker->isValid(state(2.5, 2.0).get()));   // beyond the circumscribed footprint
+}
+
+TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
+  ompl_layer::RobotBodyOptions off = body;
+  off.enabled = false;
+  const TerrainValidityChecker no_body(si, terrain, std::make_shared<ObstacleSet>(), off, map);
+  EXPECT_TRUE(no_body.isValid(state(2.1, 2.0).get()));
+  ompl_layer::RobotBodyOptions tall = body;
+  tall.h_crit = 2.0;  // the whole trunk counts as penetrable
+  tall.height = 2.5;
+  const TerrainValidityChecker tall_crit(si, terrain, std::make_shared<ObstacleSet>(), tall, map);
+  EXPECT_TRUE(tall_crit.isValid(state(2.1, 2.0).get()));
+  ompl_layer::RobotBodyOptions bad = body;
+  bad.length = 0.0;
+  EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), bad, map), InputError);
+  EXPECT_THROW(TerrainValidityChecker(si, nullptr, std::make_shared<ObstacleSet>()), InputError);
+  EXPECT_THROW(TerrainValidityChecker(si, terrain, nullptr), InputError);
+}
+
+TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {
+  std::vector<Eigen::Vector2d> queries;
+  ompl::RNG rng(5);
+  for (int i = 0; i < 3000; ++i) queries.emplace_back(rng.uniformReal(1.0, 3.0), rng.uniformReal(1.0, 3.0));
+  auto run = [&](std::vector<char>& out) {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    for (const auto& q : queries) {
+      s[0] = q.x();
+      s[1] = q.y();
+      out.push_back(checker->isValid(s.get()) ? 1 : 0);
+    }
+  };
+  std::vector<char> serial, a, b;
+  run(serial);
+  std::thread ta([&] { run(a); });
+  std::thread tb([&] { run(b); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 0);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 0);
+}
+
+}  // namespace
+}  // namespace pe_rrtstar

@@ -1,0 +1,321 @@
+#include "analytic_terrain.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/perrtstar.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace pe_rrtstar {
+namespace {
+
+using ompl_layer::PERRTstar;
+
+// Iteration-limited solve: deterministic, unlike a time limit. The condition object must
+// outlive the solve (OMPL's PTC refers to it).
+ompl::base::PlannerStatus solveIterations(ompl::base::Planner& planner, unsigned int iterations) {
+  ompl::base::IterationTerminationCondition itc(iterations);
+  return planner.solve(itc);
+}
+
+// Exposes PERRTstar's protected tree to build trees by hand and check the invariants.
+class TreeHarness : public PERRTstar {
+ public:
+  using PERRTstar::PERRTstar;
+  using PERRTstar::Motion;
+
+  Motion* addStart(double x, double y) {
+    Motion* m = newMotion(x, y);
+    m->cost = opt_->identityCost();
+    nn_->add(m);
+    startMotions_.push_back(m);
+    return m;
+  }
+  Motion* addChild(Motion* parent, double x, double y, bool goal = false) {
+    Motion* m = newMotion(x, y);
+    m->parent = parent;
+    m->incCost = opt_->motionCost(parent->state, m->state);
+    m->cost = opt_->combineCosts(parent->cost, m->incCost);
+    parent->children.push_back(m);
+    nn_->add(m);
+    if (goal) {
+      m->inGoal = true;
+      goalMotions_.push_back(m);
+    }
+    updateBestGoalMotion();
+    return m;
+  }
+  std::size_t purn(double x, double y) { return purnBranch({x, y}); }
+
+  std::vector<Motion*> live() const {
+    std::vector<Motion*> out;
+    std::vector<Motion*> stack(startMotions_.begin(), startMotions_.end());
+    while (!stack.empty()) {
+      Motion* m = stack.back();
+      stack.pop_back();
+      out.push_back(m);
+      stack.insert(stack.end(), m->children.begin(), m->children.end());
+    }
+    return out;
+  }
+  std::size_t nnSize() const { return nn_->size(); }
+  bool hasStart(const Motion* m) const {
+    return std::find(startMotions_.begin(), startMotions_.end(), m) != startMotions_.end();
+  }
+  const Motion* best() const { return bestGoalMotion_; }
+
+  /// Every invariant PurnBranch must keep; returns the first violation or "".
+  std::string violation() const {
+    const auto motions = live();
+    const std::unordered_set<const Motion*> alive(motions.begin(), motions.end());
+    if (nn_->size() != motions.size()) return "nn_ size " + std::to_string(nn_->size()) + " != live motions";
+    for (const Motion* m : motions) {
+      if (nn_->nearest(const_cast<Motion*>(m)) != m) return "a live motion is not found by nn_";
+      if (m->parent != nullptr) {
+        const auto& siblings = m->parent->children;
+        if (std::count(siblings.begin(), siblings.end(), m) != 1) return "parent/children mismatch";
+      }
+    }
+    for (const Motion* g : goalMotions_)
+      if (alive.count(g) == 0) return "dangling goal motion";
+    const Motion* expected = nullptr;
+    for (const Motion* g : goalMotions_)
+      if (expected == nullptr || opt_->isCostBetterThan(g->cost, expected->cost)) expected = g;
+    if (bestGoalMotion_ != expected) return "bestGoalMotion_ is not the best remaining goal motion";
+    if (expected == nullptr ? opt_->isFinite(bestCost_) : bestCost_.value() != expected->cost.value())
+      return "bestCost_ inconsistent";
+    return "";
+  }
+
+ private:
+  Motion* newMotion(double x, double y) {
+    auto* m = new Motion(si_);
+    auto* s = m->state->as<ompl::base::RealVectorStateSpace::StateType>();
+    s->values[0] = x;
+    s->values[1] = y;
+    return m;
+  }
+};
+
+class PurnBranch : public ::testing::Test {
+ protected:
+  PurnBranch() {
+    terrain->obstacles.clear();
+    planner = std::make_shared<TreeHarness>(scene.si, terrain, scene.obstacles);
+    planner->setProblemDefinition(scene.pdef);
+    planner->setInflationRadius(0.25);
+    planner->setup();
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}};
+  std::shared_ptr<TreeHarness> planner;
+};
+
+TEST_F(PurnBranch, RemovesTheSubtreeAndKeepsTheRest) {
+  auto* start = planner->addStart(1.0, 1.0);
+  auto* a = planner->addChild(start, 2.0, 1.0);
+  auto* b = planner->addChild(a, 3.0, 1.0);
+  auto* g = planner->addChild(b, 4.0, 1.0, true);  // the best goal motion, under b: dies with b
+  auto* d = planner->addChild(a, 2.0, 2.0);
+  planner->addChild(d, 2.0, 3.0);
+  auto* f = planner->addChild(start, 1.0, 5.0, true);  // a costlier goal motion that survives
+  ASSERT_EQ(planner->violation(), "");
+  ASSERT_EQ(planner->best(), g);
+  EXPECT_EQ(planner->purn(3.1, 1.1), 2u);  // b and its child
+  EXPECT_EQ(planner->violation(), "");
+  EXPECT_EQ(planner->live().size(), 5u);
+  EXPECT_EQ(planner->best(), f);
+  EXPECT_EQ(planner->bestCost().value(), f->cost.value());
+  EXPECT_EQ(a->children.size(), 1u);
+  EXPECT_EQ(a->children.front(), d);
+}
+
+TEST_F(PurnBranch, NeverDeletesTheStartAndResetsTheBestCost) {
+  auto* start = planner->addStart(1.0, 1.0);
+  auto* a = planner->addChild(start, 1.2, 1.0, true);
+  planner->addChild(a, 2.0, 1.0);
+  planner->addChild(start, 1.0, 2.0);
+  EXPECT_EQ(planner->purn(1.0, 1.0), 2u);  // a and its child; the start stays
+  EXPECT_EQ(planner->violation(), "");
+  EXPECT_EQ(planner->live().size(), 2u);
+  EXPECT_TRUE(planner->hasStart(planner->live().front()));
+  EXPECT_EQ(planner->best(), nullptr);
+  EXPECT_FALSE(scene.objective->isFinite(planner->bestCost()));
+  EXPECT_EQ(planner->purn(1.0, 1.0), 0u);  // only the start is near
+  EXPECT_EQ(planner->purn(7.0, 5.0), 0u);  // nothing near
+  EXPECT_EQ(planner->violation(), "");
+}
+
+TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
+  // A lattice gives GNAT many equal distances, where remove() can fail; every live motion
+  // must still be found afterwards.
+  auto* start = planner->addStart(5.0, 3.0);
+  std::vector<TreeHarness::Motion*> nodes{start};
+  ompl::RNG rng(17);
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 20; ++j) {
+      if (i == 25 && j == 15) continue;  // (5, 3): the start
+      auto* parent = nodes[rng.uniformInt(0, static_cast<int>(nodes.size()) - 1)];
+      nodes.push_back(planner->addChild(parent, 2.5 + 0.1 * i, 1.5 + 0.1 * j, rng.uniform01() < 0.1));
+    }
+  ASSERT_EQ(planner->violation(), "");
+  std::size_t removed = 0;
+  for (const auto& c : {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.0, 2.5), Eigen::Vector2d(5.0, 3.0),
+                        Eigen::Vector2d(5.3, 2.1), Eigen::Vector2d(3.9, 3.4)}) {
+    removed += planner->purn(c.x(), c.y());
+    ASSERT_EQ(planner->violation(), "") << "after purning at " << c.transpose();
+  }
+  EXPECT_GT(removed, 0u);
+  EXPECT_EQ(planner->live().size() + removed, 600u);
+}
+
+// The wall scene: PE-RRT* must find the gap and keep its path away from every obstacle
+// it discovered by at least the inflation radius.
+class PERRTstarScene : public ::testing::Test {
+ protected:
+  std::shared_ptr<PERRTstar> makePlanner(const test::Scene& s) const {
+    auto p = std::make_shared<PERRTstar>(s.si, s.terrain, s.obstacles);
+    p->setProblemDefinition(s.pdef);
+    p->setRange(0.5);
+    p->setInflationRadius(0.25);
+    p->setup();
+    return p;
+  }
+  static std::vector<Eigen::Vector2d> solvedPath(const test::Scene& s) {
+    const auto* path = s.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    return ompl_layer::waypoints(*path);
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = test::wallTerrain();
+};
+
+TEST_F(PERRTstarScene, SolvesTheWallAndKeepsTheInflationRadius) {
+  ompl::RNG::setSeed(42);
+  test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+  auto planner = makePlanner(scene);
+  const auto status = solveIterations(*planner, 6000);
+  ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(scene.pdef->hasApproximateSolution());
+  EXPECT_GT(planner->numObstacles(), 0u);
+  const auto path = solvedPath(scene);
+  const auto obstacles = scene.obstacles->points();
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_LE((path.back() - Eigen::Vector2d(9.0, 1.0)).norm(), 0.3 + 1e-9);
+  double min_vertex = 1e9, min_dense = 1e9;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    for (const auto& o : obstacles) min_vertex = std::min(min_vertex, (path[i] - o).norm());
+    if (i + 1 == path.size()) break;
+    for (int k = 0; k <= 100; ++k) {
+      const Eigen::Vector2d p = path[i] + (path[i + 1] - path[i]) * (k / 100.0);
+      ASSERT_FALSE(terrain->estimate(p.x(), p.y()).obstacle) << p.transpose();
+      for (const auto& o : obstacles) min_dense = std::min(min_dense, (p - o).norm());
+    }
+  }
+  EXPECT_GT(min_vertex, 0.25);
+  EXPECT_GT(min_dense, 0.25 - 0.002);  // motion checks every 0.05 m: chord sagitta ≤ 1.3 mm
+  // The reported cost is the path's cost recomputed from the path alone.
+  const double recomputed = ompl_layer::recomputePathCost(*terrain, path);
+  EXPECT_NEAR(planner->bestCost().value(), recomputed, 1e-9 * recomputed);
+  EXPECT_GE(recomputed, (Eigen::Vector2d(9.0, 1.0) - Eigen::Vector2d(1.0, 1.0)).norm() - 0.3);
+}
+
+TEST_F(PERRTstarScene, SameSeedSamePath) {
+  auto run = [&] {
+    ompl::RNG::setSeed(7);
+    test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+    auto planner = makePlanner(scene);
+    solveIterations(*planner, 1500);
+    return std::make_pair(solvedPath(scene), planner->numObstacles());
+  };
+  const auto first = run();
+  const auto second = run();
+  ASSERT_EQ(first.first.size(), second.first.size());
+  for (std::size_t i = 0; i < first.first.size(); ++i) EXPECT_EQ(first.first[i], second.first[i]) << i;
+  EXPECT_EQ(first.second, second.second);
+}
+
+TEST_F(PERRTstarScene, ClearForgetsTreeAndObstacles) {
+  ompl::RNG::setSeed(3);
+  test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+  auto planner = makePlanner(scene);
+  solveIterations(*planner, 800);
+  EXPECT_GT(planner->numObstacles(), 0u);
+  planner->clear();
+  EXPECT_EQ(planner->numObstacles(), 0u);
+  EXPECT_EQ(scene.obstacles->size(), 0u);
+  EXPECT_EQ(planner->numPrunedNodes(), 0u);
+  ompl::base::PlannerData data(scene.si);
+  planner->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), 0u);
+}
+
+TEST_F(PERRTstarScene, BadInputGivesAStatusNotACrash) {
+  {
+    test::Scene outside(terrain, {-3.0, 1.0}, {9.0, 1.0});  // start outside the bounds
+    auto planner = makePlanner(outside);
+    EXPECT_EQ(planner->solve(1.0), ompl::base::PlannerStatus::INVALID_START);
+  }
+  {
+    test::Scene in_wall(terrain, {5.0, 1.0}, {9.0, 1.0});  // start on an obstacle
+    auto planner = makePlanner(in_wall);
+    EXPECT_EQ(planner->solve(1.0), ompl::base::PlannerStatus::INVALID_START);
+  }
+  {
+    test::Scene ok(terrain, {1.0, 1.0}, {9.0, 1.0});
+    auto planner = makePlanner(ok);
+    EXPECT_EQ(planner->solve(0.0), ompl::base::PlannerStatus::TIMEOUT);
+  }
+  {
+    test::Scene ok(terrain, {1.0, 1.0}, {9.0, 1.0});
+    auto planner = std::make_shared<PERRTstar>(ok.si, ok.terrain);  // no setup(), no pdef yet
+    EXPECT_EQ(planner->solve(0.1), ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    planner->setProblemDefinition(ok.pdef);
+    const auto status = solveIterations(*planner, 50);
+    EXPECT_TRUE(status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
+                status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION ||
+                status == ompl::base::PlannerStatus::TIMEOUT)
+        << status.asString();  // setup() happens inside solve()
+  }
+  test::Scene ok(terrain, {1.0, 1.0}, {9.0, 1.0});
+  EXPECT_THROW(PERRTstar(ok.si, nullptr), InputError);
+}
+
+TEST(PERRTstarParams, SetByNameThroughParamSet) {
+  auto terrain = test::wallTerrain();
+  test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+  PERRTstar planner(scene.si, terrain, scene.obstacles);
+  EXPECT_EQ(planner.getName(), "PERRTstar");
+  auto& params = planner.params();
+  for (const char* name : {"range", "goal_bias", "rewire_factor", "inflation_radius", "use_k_nearest",
+                           "informed_sampling", "number_sampling_attempts"})
+    EXPECT_TRUE(params.hasParam(name)) << name;
+  EXPECT_FALSE(params.hasParam("tree_pruning"));
+  EXPECT_FALSE(params.hasParam("delay_collision_checking"));
+  // Alphabetical application order (inflation_radius before range) must not matter.
+  EXPECT_TRUE(params.setParams({{"range", "0.7"}, {"inflation_radius", "0.4"}, {"goal_bias", "0.1"},
+                                {"rewire_factor", "1.5"}}));
+  EXPECT_DOUBLE_EQ(planner.getRange(), 0.7);
+  EXPECT_DOUBLE_EQ(planner.getInflationRadius(), 0.4);
+  EXPECT_DOUBLE_EQ(planner.getGoalBias(), 0.1);
+  EXPECT_DOUBLE_EQ(planner.getRewireFactor(), 1.5);
+  EXPECT_FALSE(params.setParams({{"no_such_parameter", "1"}}));
+  EXPECT_FALSE(params.setParam("no_such_parameter", "1"));
+  EXPECT_THROW(params.setParam("inflation_radius", "-1"), InputError);
+  planner.setProblemDefinition(scene.pdef);
+  planner.setup();
+  EXPECT_DOUBLE_EQ(scene.obstacles->inflationRadius(), 0.4);  // pushed to the shared set
+  const auto props = planner.getPlannerProgressProperties();
+  for (const char* p : {"best cost REAL", "iterations INTEGER", "obstacles INTEGER", "pruned nodes INTEGER"})
+    EXPECT_EQ(props.count(p), 1u) << p;
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
