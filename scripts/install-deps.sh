@@ -9,6 +9,7 @@ packages=(
   libpcl-dev libompl-dev libfcl-dev
   liblbfgspp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libcairo2-dev
 )
 
 missing=()
