@@ -21,11 +21,13 @@ include(GNUInstallDirs)
 # Installed programs find the installed libraries wherever the prefix is moved.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/CompilerWarnings.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(src)
 add_subdirectory(ompl_plugins)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(PE_RRTSTAR_BUILD_TESTS)
   enable_testing()

@@ -10,3 +10,5 @@ function(pe_rrtstar_add_benchmark name)
 endfunction()
 
 pe_rrtstar_add_benchmark(bench_surf_plane surf_plane_benchmark.cpp LIBS pe_rrtstar_pcl)
+pe_rrtstar_add_benchmark(bench_gp gp_benchmark.cpp)
+

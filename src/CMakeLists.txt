@@ -13,9 +13,17 @@ target_include_directories(pe_rrtstar_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pe_rrtstar_core
   PUBLIC Eigen3::Eigen
-  PRIVATE pe_rrtstar_pcl)
+  PRIVATE pe_rrtstar_pcl Boost::boost)
 pe_rrtstar_set_warnings(pe_rrtstar_core)
 
 # One folder a concept; each adds its sources.
+add_subdirectory(common)
 add_subdirectory(map)
 add_subdirectory(plane)
+add_subdirectory(gp)
+add_subdirectory(trajectory)
+add_subdirectory(scene)
+add_subdirectory(metrics)
+add_subdirectory(estimation)
+add_subdirectory(config)
+add_subdirectory(report)

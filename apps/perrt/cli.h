@@ -41,5 +41,8 @@ bool parseOptions(const std::string& command, const std::string& synopsis,
 
 // The subcommands, one file each.
 int runSurf(const std::vector<std::string>& args);
+int runScene(const std::vector<std::string>& args);
+int runEval(const std::vector<std::string>& args);
+int runEstimate(const std::vector<std::string>& args);
 
 }  // namespace perrt

@@ -13,6 +13,9 @@ namespace {
 const std::vector<perrt::Command>& commands() {
   static const std::vector<perrt::Command> table = {
       {"surf", "fit the Surf-Plane of a point-cloud map at a point (JSON)", perrt::runSurf},
+      {"scene", "write a synthetic vegetated-terrain scene with ground truth", perrt::runScene},
+      {"estimate", "S-Plane estimates at query points from a map and a trajectory (CSV, JSON)", perrt::runEstimate},
+      {"eval", "metrics of a path against a scene's ground truth (JSON)", perrt::runEval},
   };
   return table;
 }
