@@ -44,5 +44,6 @@ int runSurf(const std::vector<std::string>& args);
 int runScene(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
 int runEstimate(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
 
 }  // namespace perrt

@@ -15,6 +15,7 @@ const std::vector<perrt::Command>& commands() {
       {"surf", "fit the Surf-Plane of a point-cloud map at a point (JSON)", perrt::runSurf},
       {"scene", "write a synthetic vegetated-terrain scene with ground truth", perrt::runScene},
       {"estimate", "S-Plane estimates at query points from a map and a trajectory (CSV, JSON)", perrt::runEstimate},
+      {"plan", "plan a path (PE-RRT* or a baseline) from a configuration; no argument: the hillside demo", perrt::runPlan},
       {"eval", "metrics of a path against a scene's ground truth (JSON)", perrt::runEval},
   };
   return table;

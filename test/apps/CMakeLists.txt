@@ -1,3 +1,6 @@
 pe_rrtstar_add_test(test_perrt_cli perrt_cli_test.cpp)
-target_compile_definitions(test_perrt_cli PRIVATE PERRT_EXECUTABLE="$<TARGET_FILE:perrt>")
-add_dependencies(test_perrt_cli perrt)
+pe_rrtstar_add_test(test_perrt_plan perrt_plan_test.cpp LABELS slow)
+foreach(t test_perrt_cli test_perrt_plan)
+  target_compile_definitions(${t} PRIVATE PERRT_EXECUTABLE="$<TARGET_FILE:perrt>")
+  add_dependencies(${t} perrt pe_rrtstar_planners)
+endforeach()
