@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev
   libpcl-dev libompl-dev libfcl-dev
   liblbfgspp-dev nlohmann-json3-dev
+  ompl-demos python3
   libgtest-dev libbenchmark-dev
   libcairo2-dev
 )

@@ -45,5 +45,6 @@ int runScene(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
 int runEstimate(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
+int runBenchmark(const std::vector<std::string>& args);
 
 }  // namespace perrt

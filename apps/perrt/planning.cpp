@@ -1,6 +1,8 @@
 #include "planning.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/text_io.h"
+#include "pe_rrtstar/scene/scene.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
@@ -9,6 +11,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <chrono>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
 
 namespace perrt {
@@ -87,7 +91,33 @@ pe_rrtstar::EstimatorMode modeOfPlanner(const std::string& planner) {
   return pe_rrtstar::EstimatorMode::kPe;
 }
 
+namespace {
+
+// A configuration whose [scene] names a preset and seed describes a synthetic scene
+// completely: when its map is missing, the scene is generated where [problem] expects it.
+void generateMissingScene(const pe_rrtstar::PlanConfig& config) {
+  namespace fs = std::filesystem;
+  const auto* preset = config.file.find("scene", "preset");
+  const auto* seed = config.file.find("scene", "seed");
+  if (fs::exists(config.problem.map) || !preset || !seed) return;
+  pe_rrtstar::SceneOptions options;
+  if (const auto* r = config.file.find("scene", "resolution")) {
+    if (!pe_rrtstar::parseDouble(r->value, options.resolution)) pe_rrtstar::throwEntryError(*r, "not a number");
+  }
+  double seed_value = 0.0;
+  if (!pe_rrtstar::parseDouble(seed->value, seed_value) || seed_value < 0) pe_rrtstar::throwEntryError(*seed, "not a seed");
+  const fs::path dir = fs::path(config.problem.map).parent_path();
+  std::cerr << "perrt: generating the " << preset->value << " scene (seed " << seed->value << ") into " << dir.string()
+            << "\n";
+  const auto scene = pe_rrtstar::generateScene(pe_rrtstar::presetSpec(preset->value),
+                                               static_cast<std::uint64_t>(seed_value), options);
+  pe_rrtstar::writeScene(scene, dir.string());
+}
+
+}  // namespace
+
 PlanningInputs loadInputs(const pe_rrtstar::PlanConfig& config) {
+  generateMissingScene(config);
   PlanningInputs in;
   in.map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::load(config.problem.map));
   pe_rrtstar::TumReadOptions tum;

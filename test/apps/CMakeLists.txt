@@ -4,3 +4,8 @@ foreach(t test_perrt_cli test_perrt_plan)
   target_compile_definitions(${t} PRIVATE PERRT_EXECUTABLE="$<TARGET_FILE:perrt>")
   add_dependencies(${t} perrt pe_rrtstar_planners)
 endforeach()
+
+add_test(NAME benchmark_planner_arena
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_statistics_test.sh $<TARGET_FILE:perrt>
+                 ${CMAKE_CURRENT_BINARY_DIR}/planner_arena)
+set_tests_properties(benchmark_planner_arena PROPERTIES LABELS "unit;benchmark" TIMEOUT 300)
