@@ -7,7 +7,8 @@ add_executable(perrt
   perrt/estimate_command.cpp
   perrt/planning.cpp
   perrt/plan_command.cpp
-  perrt/benchmark_command.cpp)
+  perrt/benchmark_command.cpp
+  perrt/planners_command.cpp)
 target_include_directories(perrt PRIVATE perrt)
 target_link_libraries(perrt PRIVATE pe_rrtstar::core pe_rrtstar::ompl Boost::program_options nlohmann_json::nlohmann_json)
 pe_rrtstar_set_warnings(perrt)

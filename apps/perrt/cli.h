@@ -46,5 +46,6 @@ int runEval(const std::vector<std::string>& args);
 int runEstimate(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runBenchmark(const std::vector<std::string>& args);
+int runPlanners(const std::vector<std::string>& args);
 
 }  // namespace perrt

@@ -17,6 +17,7 @@ const std::vector<perrt::Command>& commands() {
       {"estimate", "S-Plane estimates at query points from a map and a trajectory (CSV, JSON)", perrt::runEstimate},
       {"plan", "plan a path (PE-RRT* or a baseline) from a configuration; no argument: the hillside demo", perrt::runPlan},
       {"benchmark", "planners x scenes through ompl::tools::Benchmark; Planner Arena logs, Table 1 summary", perrt::runBenchmark},
+      {"planners", "list the planner plugins found and the planners each provides", perrt::runPlanners},
       {"eval", "metrics of a path against a scene's ground truth (JSON)", perrt::runEval},
   };
   return table;

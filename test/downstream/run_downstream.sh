@@ -6,6 +6,10 @@ rm -rf "$work"
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cmake -S "$project" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" --parallel 2
-"$work/build/downstream_demo"
+plugins=$(find "$work/prefix" -type d -path "*pe_rrtstar/plugins")
+test -n "$plugins"
+"$work/build/downstream_demo" "$plugins"
 test -x "$work/prefix/bin/perrt"
 "$work/prefix/bin/perrt" --version
+# The installed program finds the installed plugin by itself.
+"$work/prefix/bin/perrt" planners | grep -q "PERRTstar"
