@@ -12,3 +12,4 @@ endfunction()
 pe_rrtstar_add_benchmark(bench_surf_plane surf_plane_benchmark.cpp LIBS pe_rrtstar_pcl)
 pe_rrtstar_add_benchmark(bench_gp gp_benchmark.cpp)
 
+pe_rrtstar_add_benchmark(bench_estimator estimator_benchmark.cpp)

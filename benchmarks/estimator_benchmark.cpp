@@ -1,0 +1,63 @@
+// One S-Plane estimate on the 2 cm hillside scene: cold (a cache miss computes the
+// Surf-Plane, both GPs, the fusion, the rigid-point share and τ) and cached.
+
+#include "pe_rrtstar/common/random.h"
+#include "pe_rrtstar/estimation/splane_estimator.h"
+#include "pe_rrtstar/scene/scene.h"
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+namespace {
+
+using namespace pe_rrtstar;
+
+struct Fixture {
+  Scene scene = generateScene(presetSpec("hillside"), 1);
+  std::shared_ptr<const PointCloudMap> map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(scene.points));
+  std::unique_ptr<SPlaneEstimator> estimator;
+  std::vector<Eigen::Vector2d> queries;
+
+  Fixture() {
+    EstimatorParameters p;
+    p.base_height = scene.spec.drive.base_height;
+    estimator = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
+    SplitMix64 rng(11);
+    for (int i = 0; i < 100000; ++i)
+      queries.emplace_back(scene.lower.x() + 0.5 + (scene.upper.x() - scene.lower.x() - 1.0) * rng.uniform(),
+                           scene.lower.y() + 0.5 + (scene.upper.y() - scene.lower.y() - 1.0) * rng.uniform());
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_EstimateCold(benchmark::State& state) {
+  auto& f = fixture();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& q = f.queries[i++ % f.queries.size()];
+    benchmark::DoNotOptimize(f.estimator->compute(q.x(), q.y()));
+  }
+  state.counters["map_points"] = static_cast<double>(f.map->size());
+}
+BENCHMARK(BM_EstimateCold);
+
+void BM_EstimateCached(benchmark::State& state) {
+  auto& f = fixture();
+  constexpr std::size_t kHot = 1024;
+  for (std::size_t i = 0; i < kHot; ++i) f.estimator->estimate(f.queries[i].x(), f.queries[i].y());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& q = f.queries[i++ % kHot];
+    benchmark::DoNotOptimize(f.estimator->estimate(q.x(), q.y()));
+  }
+}
+BENCHMARK(BM_EstimateCached);
+
+}  // namespace
+
+BENCHMARK_MAIN();

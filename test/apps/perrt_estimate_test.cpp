@@ -1,0 +1,130 @@
+#include "run_command.h"
+#include "test_clouds.h"
+
+#include <Eigen/Cholesky>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace pe_rrtstar {
+namespace {
+
+const std::string kPerrt = PERRT_EXECUTABLE;
+
+test::CommandResult perrt(const std::string& args) { return test::runCommand("'" + kPerrt + "' " + args); }
+
+class PerrtEstimate : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<test::TempDir>();
+    const auto r = perrt("scene --preset flat_grass --seed 4 --size 10 10 --resolution 0.04 --out '" +
+                         dir_->path("s") + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    test::writeText(dir_->path("q.csv"), "x,y\n0,0\n1.5,-2\n-3,3.25\n100,100\n");
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+  static std::string inputs() {
+    return "--map '" + dir_->path("s/map.pcd") + "' --trajectory '" + dir_->path("s/trajectory.tum") +
+           "' --queries '" + dir_->path("q.csv") + "'";
+  }
+  static std::string path(const std::string& n) { return dir_->path(n); }
+  static std::unique_ptr<test::TempDir> dir_;
+};
+std::unique_ptr<test::TempDir> PerrtEstimate::dir_;
+
+TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
+  const auto r = perrt("estimate " + inputs() + " --out '" + path("e.csv") + "' --hyper-out '" + path("h.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("e.csv"));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "x,y,z,roll,pitch,var_z,var_roll,var_pitch,z_surf,h,tau,obstacle");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 4);
+  std::ifstream h(path("h.json"));
+  const auto j = nlohmann::json::parse(h);
+  for (const char* k : {"l", "sf2", "sn2", "Omega", "nlml", "X", "Y", "Y_mean"}) EXPECT_TRUE(j["pro"].contains(k)) << k;
+  for (const char* k : {"l", "sf2", "noise", "nlml", "X", "Y", "Y_mean"}) EXPECT_TRUE(j["depth"].contains(k)) << k;
+  EXPECT_EQ(j["pro"]["Omega"].size(), 3u);
+  EXPECT_EQ(j["depth"]["noise"].size(), j["depth"]["Y"].size());
+}
+
+// H.json is enough to recompute the predictions: in pro mode E.csv's z and var_z are the
+// Pro-Plane's, m = k*ᵀK′⁻¹(Y − Ȳ) + Ȳ and var = Ω_zz (sf2 − k*ᵀK′⁻¹k*).
+TEST_F(PerrtEstimate, HyperparametersRecomputeTheProPrediction) {
+  const auto r = perrt("estimate " + inputs() + " --mode pro --out '" + path("p.csv") + "' --hyper-out '" +
+                       path("p.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream h(path("p.json"));
+  const auto pro = nlohmann::json::parse(h)["pro"];
+  const auto n = static_cast<Eigen::Index>(pro["X"].size());
+  const double l = pro["l"], sf2 = pro["sf2"], sn2 = pro["sn2"];
+  Eigen::MatrixXd x(n, 2), k(n, n);
+  Eigen::VectorXd y(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x(i, 0) = pro["X"][i][0];
+    x(i, 1) = pro["X"][i][1];
+    y(i) = pro["Y"][i][0].get<double>() - pro["Y_mean"][0].get<double>();
+  }
+  auto kernel = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return sf2 * std::exp(-(a - b).squaredNorm() / (2 * l * l));
+  };
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) k(i, j) = kernel(x.row(i), x.row(j)) + (i == j ? sn2 : 0.0);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(k);
+  // E.csv has nan where a mode has no value (z_surf in pro mode): read it field by field.
+  std::ifstream csv(path("p.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> values;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) values.push_back(std::strtod(f.c_str(), nullptr));
+    rows.push_back(values);
+  }
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t row = 0; row < 3; ++row) {
+    const Eigen::Vector2d q(rows[row][0], rows[row][1]);
+    Eigen::VectorXd ks(n);
+    for (Eigen::Index i = 0; i < n; ++i) ks(i) = kernel(x.row(i), q);
+    const double mean = ks.dot(ldlt.solve(y)) + pro["Y_mean"][0].get<double>();
+    const double var = pro["Omega"][0][0].get<double>() * std::max(0.0, sf2 - ks.dot(ldlt.solve(ks)));
+    EXPECT_NEAR(rows[row][2], mean, 1e-6) << row;
+    EXPECT_NEAR(rows[row][5], var, 1e-6 + 1e-4 * var) << row;
+  }
+}
+
+TEST_F(PerrtEstimate, BadArgumentsAreClearErrors) {
+  auto r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --mode magic");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("unknown estimator mode 'magic'"), std::string::npos) << r.err;
+  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.plane_radius=-1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("radius"), std::string::npos) << r.err;
+  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.alpha_slope=0.9");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("sum to 1"), std::string::npos) << r.err;
+  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.nonsense=1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--set: estimator.nonsense"), std::string::npos) << r.err;
+  test::writeText(path("bad.csv"), "x,y\n1,2\n3,oops\n");
+  r = perrt("estimate --map '" + path("s/map.pcd") + "' --trajectory '" + path("s/trajectory.tum") + "' --queries '" +
+            path("bad.csv") + "' --out '" + path("x.csv") + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(path("bad.csv")), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3"), std::string::npos) << "names the line: " << r.err;
+  r = perrt("estimate --trajectory '" + path("s/trajectory.tum") + "' --queries '" + path("q.csv") + "' --out '" +
+            path("x.csv") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--map is required"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(path("x.csv")).good()) << "no output from a failed run";
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
