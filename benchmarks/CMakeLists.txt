@@ -13,3 +13,4 @@ pe_rrtstar_add_benchmark(bench_surf_plane surf_plane_benchmark.cpp LIBS pe_rrtst
 pe_rrtstar_add_benchmark(bench_gp gp_benchmark.cpp)
 
 pe_rrtstar_add_benchmark(bench_estimator estimator_benchmark.cpp)
+pe_rrtstar_add_benchmark(bench_planner planner_benchmark.cpp LIBS pe_rrtstar::ompl)

@@ -30,19 +30,30 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
                      std::to_string(resolution) + ")");
 }
 
+// Two passes with the same check points: first the checks that need no estimate (bounds,
+// inflation of the known obstacles) over the whole segment, then the full check, in order,
+// only before the first point that failed them. The result is the sequential answer, but a
+// segment through a known obstacle's inflation costs no estimate and no body check.
 unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2,
                                                       unsigned int& steps) const {
   const double length = si_->distance(s1, s2);
   steps = std::max(1u, static_cast<unsigned int>(std::ceil(length / resolution_)));
   const double yaw = heading(s1, s2);
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
   ompl::base::State* probe = si_->allocState();
+  unsigned int quick_bad = 0;
+  for (unsigned int i = 1; i <= steps && quick_bad == 0; ++i) {
+    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
+    if (!checker_->passesQuickChecks(probe)) quick_bad = i;
+  }
+  const unsigned int last = quick_bad == 0 ? steps : quick_bad - 1;
   unsigned int bad = 0;
-  for (unsigned int i = 1; i <= steps && bad == 0; ++i) {
-    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / steps, probe);
+  for (unsigned int i = 1; i <= last && bad == 0; ++i) {
+    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
     if (!checker_->isValid(probe, yaw)) bad = i;
   }
   si_->freeState(probe);
-  return bad;
+  return bad != 0 ? bad : quick_bad;
 }
 
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -72,18 +73,26 @@ bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
   return e.traversable() && !obstacles_->inInflation(e.x, e.y);
 }
 
-bool TerrainValidityChecker::isValid(const ompl::base::State* state) const { return checkState(state, all_yaws_); }
-
-bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw) const {
-  return checkState(state, {yaw});
+bool TerrainValidityChecker::isValid(const ompl::base::State* state) const {
+  return checkState(state, all_yaws_.data(), all_yaws_.size());
 }
 
-bool TerrainValidityChecker::checkState(const ompl::base::State* state, const std::vector<double>& yaws) const {
+bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw) const {
+  return checkState(state, &yaw, 1);
+}
+
+bool TerrainValidityChecker::passesQuickChecks(const ompl::base::State* state) const {
+  if (!si_->satisfiesBounds(state)) return false;
+  const Eigen::Vector2d p = xy(state);
+  return p.allFinite() && !obstacles_->inInflation(p.x(), p.y());
+}
+
+bool TerrainValidityChecker::checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const {
   if (!si_->satisfiesBounds(state)) return false;
   const Eigen::Vector2d p = xy(state);
   if (!p.allFinite()) return false;
   const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
-  return terrainAdmissible(e) && !bodyCollides(e, yaws);
+  return terrainAdmissible(e) && !bodyCollides(e, yaws, count);
 }
 
 double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
@@ -92,23 +101,41 @@ double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
   return std::isfinite(d) ? d : kNoObstacleClearance;
 }
 
+// Filters the map's points in place (no copy of the candidates) and skips every grid cell
+// whose points cannot stand h_crit above the S-Plane (bounded by the cell's box and highest
+// point): the planner pays this query at every edge check point, and on open ground or in
+// low vegetation it then touches almost no point.
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
   std::vector<Eigen::Vector3d> rigid;
   if (!body_.enabled || !map_ || map_->empty()) return rigid;
   const double footprint = 0.5 * std::hypot(body_.length, body_.width) + body_.point_radius;
-  std::vector<Eigen::Vector3f> candidates;
-  map_->cylinderQuery(e.x, e.y, footprint, candidates);
   const Eigen::Vector3d n = supportNormal(e);
   const Eigen::Vector3d centre(e.x, e.y, e.support.z);
-  for (const auto& local : candidates) {
-    const Eigen::Vector3d p = map_->toInput(local);
-    const double h = n.dot(p - centre);  // height above the S-Plane
-    if (h > body_.h_crit && h < body_.height + body_.point_radius) rigid.push_back(p);
-  }
+  const Eigen::Vector3d& origin = map_->origin();
+  const Eigen::Vector3d local_centre = centre - origin;
+  const double top = body_.height + body_.point_radius;
+  const double skip_below = body_.h_crit - 1e-6;  // margin for the frame change's rounding
+  const auto may_hold_rigid = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double max_z) {
+    const double bound = n.z() * (max_z - local_centre.z()) +
+                         std::max(n.x() * (lo.x() - local_centre.x()), n.x() * (hi.x() - local_centre.x())) +
+                         std::max(n.y() * (lo.y() - local_centre.y()), n.y() * (hi.y() - local_centre.y()));
+    return !(bound < skip_below);
+  };
+  // The same local-frame query as PointCloudMap::cylinderQuery.
+  map_->local().forEachInRadiusIf(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
+                                  static_cast<float>(footprint), may_hold_rigid, [&](const Eigen::Vector3f& local) {
+                                    const Eigen::Vector3d p = map_->toInput(local);
+                                    const double h = n.dot(p - centre);  // height above the S-Plane
+                                    if (h > body_.h_crit && h < top) rigid.push_back(p);
+                                  });
   return rigid;
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {
+  return bodyCollides(e, yaws.data(), yaws.size());
+}
+
+bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const {
   const std::vector<Eigen::Vector3d> rigid = rigidPoints(e);
   if (rigid.empty()) return false;  // the common case: no FCL object is built
   const fcl::Boxd box(body_.length, body_.width, body_.height);
@@ -116,7 +143,8 @@ bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::v
   const Eigen::Vector3d n = supportNormal(e);
   const Eigen::Vector3d centre = Eigen::Vector3d(e.x, e.y, e.support.z) + n * (0.5 * body_.height);
   const fcl::CollisionRequestd request;
-  for (const double yaw : yaws) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const double yaw = yaws[i];
     fcl::Transform3d box_pose = fcl::Transform3d::Identity();
     box_pose.linear() = bodyRotation(e, yaw);
     box_pose.translation() = centre;

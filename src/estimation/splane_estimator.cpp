@@ -131,21 +131,21 @@ PlaneEstimate SPlaneEstimator::proWithMapPrior(double x, double y) const {
 // at each point), among those that are not overhead of the Surf-Plane.
 double SPlaneEstimator::rigidFraction(const TerrainEstimate& e) const {
   const PlaneEstimate& support = e.support;
-  std::vector<Eigen::Vector3f> pts;
-  map_->cylinderQuery(e.x, e.y, params_.surf.radius, pts);
-  if (pts.empty()) return 0.0;
   const Eigen::Vector3d n = normalFromRollPitch({support.roll, support.pitch});
   const Eigen::Vector3d c = map_->toLocal(Eigen::Vector3d(e.x, e.y, support.z)).cast<double>();
   const double limit = params_.traversability.h_crit;
   const double overhead = e.surf.z() - support.z + params_.surf.overhead_clearance;
   std::size_t rigid = 0, below = 0;
-  for (const auto& p : pts) {
-    const Eigen::Vector3d d = p.cast<double>() - c;
-    const double height = d.z() + (n.x() * d.x() + n.y() * d.y()) / n.z();
-    if (height > overhead) continue;
-    ++below;
-    rigid += height > limit;
-  }
+  // The points of PointCloudMap::cylinderQuery, visited in place.
+  const Eigen::Vector3d& o = map_->origin();
+  map_->local().forEachInRadius(static_cast<float>(e.x - o.x()), static_cast<float>(e.y - o.y()),
+                                static_cast<float>(params_.surf.radius), [&](const Eigen::Vector3f& p) {
+                                  const Eigen::Vector3d d = p.cast<double>() - c;
+                                  const double height = d.z() + (n.x() * d.x() + n.y() * d.y()) / n.z();
+                                  if (height > overhead) return;
+                                  ++below;
+                                  rigid += height > limit;
+                                });
   return below > 0 ? static_cast<double>(rigid) / static_cast<double>(below) : 0.0;
 }
 

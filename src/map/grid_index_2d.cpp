@@ -58,6 +58,9 @@ GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
   std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
   points_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) points_[cursor[cell_of[i]]++] = points[i];
+  cell_max_z_.assign(static_cast<std::size_t>(nx_ * ny_), -std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    cell_max_z_[cell_of[i]] = std::max(cell_max_z_[cell_of[i]], points[i].z());
 }
 
 std::int64_t GridIndex2D::cellCoordinate(float offset, float inv_cell, std::int64_t n) {

@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <utility>
 #include <cstring>
@@ -64,14 +63,23 @@ std::size_t countInliers(const std::vector<Eigen::Vector3d>& pts, const Plane& p
 // leaves `plane`) when the inliers do not span a plane.
 bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& plane) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;  // the symmetric p pᵀ's sum
   std::size_t count = 0;
   for (const auto& p : pts) {
-    if (std::abs(plane.signedDistance(p)) > threshold) continue;
-    sum += p;
-    second.noalias() += p * p.transpose();
-    ++count;
+    // Branch-free (inliers are unpredictable in grass): an outlier adds exact zeros.
+    const double w = std::abs(plane.signedDistance(p)) <= threshold ? 1.0 : 0.0;
+    const Eigen::Vector3d q = w * p;
+    sum += q;
+    xx += q.x() * p.x();
+    xy += q.x() * p.y();
+    xz += q.x() * p.z();
+    yy += q.y() * p.y();
+    yz += q.y() * p.z();
+    zz += q.z() * p.z();
+    count += w > 0.0;
   }
+  Eigen::Matrix3d second;
+  second << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   if (count < 3) return false;
   const Eigen::Vector3d mean = sum / static_cast<double>(count);
   const Eigen::Matrix3d cov = second / static_cast<double>(count) - mean * mean.transpose();
@@ -105,28 +113,34 @@ class Footprint {
  public:
   static constexpr int kMaxSide = 64;
 
-  Footprint(const std::vector<Eigen::Vector3d>& pts, double radius, double cell_size) {
+  // Bins `pts`; the buffers keep their capacity from one build to the next.
+  void build(const std::vector<Eigen::Vector3d>& pts, double radius, double cell_size) {
     const double cell = std::max(cell_size, 2.0 * radius / kMaxSide);
     side_ = std::clamp(static_cast<int>(std::ceil(2.0 * radius / cell)), 1, kMaxSide);
+    xs_.clear();
+    ys_.clear();
+    zs_.clear();
+    cell_of_.clear();
+    occupied_.clear();
     cell_of_.reserve(pts.size());
-    for (const auto& p : pts) {
-      xs_.push_back(static_cast<float>(p.x()));
-      ys_.push_back(static_cast<float>(p.y()));
-      zs_.push_back(static_cast<float>(p.z()));
-    }
-    std::vector<std::uint32_t> count(static_cast<std::size_t>(side_ * side_) + 1, 0);
+    count_.assign(static_cast<std::size_t>(side_ * side_) + 1, 0);
     for (const auto& p : pts) {
       const int ix = std::clamp(static_cast<int>(std::floor((p.x() + radius) / cell)), 0, side_ - 1);
       const int iy = std::clamp(static_cast<int>(std::floor((p.y() + radius) / cell)), 0, side_ - 1);
       cell_of_.push_back(static_cast<std::uint16_t>(iy * side_ + ix));
-      ++count[cell_of_.back() + 1];
+      ++count_[cell_of_.back() + 1];
     }
-    for (std::size_t c = 0; c + 1 < count.size(); ++c) {
-      if (count[c + 1] > 0) occupied_.push_back({count[c], count[c + 1]});
-      count[c + 1] += count[c];
+    for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
+      if (count_[c + 1] > 0) occupied_.push_back({count_[c], count_[c + 1]});
+      count_[c + 1] += count_[c];
     }
     members_.resize(pts.size());
-    for (std::uint32_t i = 0; i < pts.size(); ++i) members_[count[cell_of_[i]]++] = i;
+    for (std::uint32_t i = 0; i < pts.size(); ++i) members_[count_[cell_of_[i]]++] = i;
+    for (const std::uint32_t i : members_) {  // coordinates in cell order, for score()
+      xs_.push_back(static_cast<float>(pts[i].x()));
+      ys_.push_back(static_cast<float>(pts[i].y()));
+      zs_.push_back(static_cast<float>(pts[i].z()));
+    }
   }
 
   std::size_t occupiedCells() const { return occupied_.size(); }
@@ -138,21 +152,23 @@ class Footprint {
   }
 
   // (footprint cells, inlier points) of the plane. Scored in float, branch-free: a
-  // candidate only has to be ranked, the chosen one is refined in double.
+  // candidate only has to be ranked, the chosen one is refined in double. The points are
+  // stored cell by cell, so a cell is covered when its span holds an inlier.
   std::pair<std::size_t, std::size_t> score(const Plane& plane, double threshold) {
-    const std::size_t words = (static_cast<std::size_t>(side_ * side_) + 63) / 64;
-    std::fill(bits_.begin(), bits_.begin() + words, 0);
     const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
     const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
     const float t = static_cast<float>(threshold);
-    std::size_t inliers = 0;
-    for (std::size_t i = 0; i < xs_.size(); ++i) {
-      const std::uint64_t in = std::abs(a * xs_[i] + b * ys_[i] + c * zs_[i] + d) <= t;
-      inliers += in;
-      bits_[cell_of_[i] >> 6] |= in << (cell_of_[i] & 63);
+    // Inliers counted as a running sum over the cell-ordered points; a cell is covered when
+    // the sum grows across its span. Both loops are branch-free.
+    prefix_.resize(xs_.size() + 1);
+    std::uint32_t inliers = 0;
+    prefix_[0] = 0;
+    for (std::size_t k = 0; k < xs_.size(); ++k) {
+      inliers += std::abs(a * xs_[k] + b * ys_[k] + c * zs_[k] + d) <= t;
+      prefix_[k + 1] = inliers;
     }
     std::size_t cells = 0;
-    for (std::size_t w = 0; w < words; ++w) cells += static_cast<std::size_t>(__builtin_popcountll(bits_[w]));
+    for (const Span& s : occupied_) cells += prefix_[s.begin + s.size] > prefix_[s.begin];
     return {cells, inliers};
   }
 
@@ -162,11 +178,12 @@ class Footprint {
     std::uint32_t size;
   };
   int side_ = 1;
-  std::vector<float> xs_, ys_, zs_;
+  std::vector<float> xs_, ys_, zs_;  // in cell order (members_'s)
   std::vector<std::uint16_t> cell_of_;
   std::vector<std::uint32_t> members_;  // point indices grouped by cell
   std::vector<Span> occupied_;
-  std::array<std::uint64_t, kMaxSide * kMaxSide / 64> bits_{};
+  std::vector<std::uint32_t> count_;   // build()'s counting sort
+  std::vector<std::uint32_t> prefix_;  // score()'s running inlier count
 };
 
 // RANSAC: the candidate with the largest inlier footprint (ties: more inlier points).
@@ -175,7 +192,8 @@ class Footprint {
 bool ransac(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& o, std::uint64_t seed, Plane& best) {
   SplitMix64 rng(seed);
   const double cos_max_tilt = std::cos(o.max_tilt);
-  Footprint footprint(pts, o.radius, o.inlier_threshold);
+  thread_local Footprint footprint;  // reused: no allocation per fit
+  footprint.build(pts, o.radius, o.inlier_threshold);
   const double cells = static_cast<double>(footprint.occupiedCells());
   std::pair<std::size_t, std::size_t> best_score{0, 0};
   std::size_t needed = o.max_iterations;
@@ -223,8 +241,9 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   for (const auto& p : points) z0 += p.z();
   z0 /= static_cast<double>(points.size());
   const Eigen::Vector3d offset(x, y, z0);
-  std::vector<Eigen::Vector3d> pts;
-  pts.reserve(points.size());
+  thread_local std::vector<Eigen::Vector3d> buffer;  // reused: no allocation per fit
+  std::vector<Eigen::Vector3d>& pts = buffer;
+  pts.clear();
   for (const auto& p : points) pts.push_back(p.cast<double>() - offset);
 
   Plane plane;
@@ -273,7 +292,7 @@ SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOption
 }
 
 SurfPlane SurfPlaneFitter::fit(double x, double y) const {
-  std::vector<Eigen::Vector3f> scratch;
+  thread_local std::vector<Eigen::Vector3f> scratch;  // keeps its capacity: no allocation per fit
   return fit(x, y, scratch);
 }
 

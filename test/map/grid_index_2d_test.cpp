@@ -54,6 +54,41 @@ TEST(GridIndex2D, RadiusQueryEqualsBruteForce) {
   }
 }
 
+// forEachInRadiusIf: keeping every cell is forEachInRadius (same points, same order); a
+// cell filter on its box and highest point never loses a point that the filter's bound
+// admits (the box holds every point of its cell, max_z bounds their heights).
+TEST(GridIndex2D, CellFilteredQueryIsConservative) {
+  const auto pts = randomPoints(20000, 10.0f, 11);
+  for (double cell : {0.0, 0.05, 0.3}) {
+    const GridIndex2D index(pts, cell);
+    SplitMix64 rng(5);
+    for (int q = 0; q < 200; ++q) {
+      const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
+      const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
+      const float r = static_cast<float>(rng.uniform() * 0.8);
+      const double z_cut = rng.uniform(), x_cut = x + (rng.uniform() - 0.5) * r;
+      std::vector<Eigen::Vector3f> all, kept;
+      index.radiusQuery(x, y, r, all);
+      index.forEachInRadiusIf(x, y, r, [](const Eigen::Vector2d&, const Eigen::Vector2d&, double) { return true; },
+                              [&kept](const Eigen::Vector3f& p) { kept.push_back(p); });
+      ASSERT_EQ(kept, all);
+      kept.clear();
+      index.forEachInRadiusIf(
+          x, y, r,
+          [&](const Eigen::Vector2d&, const Eigen::Vector2d& hi, double max_z) { return max_z > z_cut && hi.x() >= x_cut; },
+          [&](const Eigen::Vector3f& p) {
+            if (p.z() > z_cut && p.x() >= x_cut) kept.push_back(p);
+          });
+      std::vector<Eigen::Vector3f> want;
+      for (const auto& p : bruteForce(pts, x, y, r))
+        if (p.z() > z_cut && p.x() >= x_cut) want.push_back(p);
+      sortPoints(kept);
+      sortPoints(want);
+      ASSERT_EQ(kept, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
+    }
+  }
+}
+
 TEST(GridIndex2D, QueryCoveringEverythingReturnsAll) {
   const auto pts = randomPoints(1000, 5.0f, 3);
   const GridIndex2D index(pts, 0.0);

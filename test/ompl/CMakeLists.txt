@@ -4,6 +4,8 @@ pe_rrtstar_add_test(test_ompl_objective objective_test.cpp LIBS pe_rrtstar::ompl
 pe_rrtstar_add_test(test_ompl_perrtstar perrtstar_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_planners planner_factory_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_registry planner_registry_test.cpp LIBS pe_rrtstar::ompl)
+# Generated scenes judged against their ground truth; about 30 s on two cores.
+pe_rrtstar_add_test(test_ompl_scene_planning scene_planning_test.cpp LABELS slow LIBS pe_rrtstar::ompl)
 target_compile_definitions(test_ompl_registry PRIVATE
   PE_RRTSTAR_TEST_PLUGIN="$<TARGET_FILE:pe_rrtstar_planners>"
   PE_RRTSTAR_TEST_NOT_A_PLUGIN="$<TARGET_FILE:pe_rrtstar_core>")

@@ -41,6 +41,13 @@ class GridIndex2D {
   template <class F>
   void forEachInRadius(float x, float y, float r, F&& f) const;
 
+  /// As forEachInRadius, but skips every grid cell for which
+  /// keep_cell(lower_xy, upper_xy, max_z) is false, with the cell's 2D box (local frame,
+  /// widened by a rounding margin, so every point of the cell lies in it) and the highest z
+  /// of its points: a caller that can bound what it looks for per cell skips most points.
+  template <class KeepCell, class F>
+  void forEachInRadiusIf(float x, float y, float r, KeepCell&& keep_cell, F&& f) const;
+
   /// Appends every point within radius r of (x, y) to `out` (which is not cleared).
   void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
 
@@ -52,6 +59,7 @@ class GridIndex2D {
 
   std::vector<Point> points_;
   std::vector<std::uint32_t> cell_start_;  // size nx*ny+1, prefix sums of counts
+  std::vector<float> cell_max_z_;          // size nx*ny, highest z in each cell (-inf if empty)
   Eigen::Vector2f lower_ = Eigen::Vector2f::Zero();
   Eigen::Vector2f upper_ = Eigen::Vector2f::Zero();
   double cell_size_ = 1.0;
@@ -75,6 +83,35 @@ void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
       const Point& p = points_[i];
       const float dx = p.x() - x, dy = p.y() - y;
       if (dx * dx + dy * dy <= r2) f(p);
+    }
+  }
+}
+
+template <class KeepCell, class F>
+void GridIndex2D::forEachInRadiusIf(float x, float y, float r, KeepCell&& keep_cell, F&& f) const {
+  if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
+  const std::int64_t x0 = cellX(x - r), x1 = cellX(x + r);
+  const std::int64_t y0 = cellY(y - r), y1 = cellY(y + r);
+  if (x1 < 0 || y1 < 0 || x0 >= nx_ || y0 >= ny_) return;
+  const float r2 = r * r;
+  const double cell = cell_size_, margin = 1e-3 + 1e-6 * cell_size_;
+  for (std::int64_t cy = std::max<std::int64_t>(y0, 0); cy <= std::min(y1, ny_ - 1); ++cy) {
+    const std::int64_t row = cy * nx_;
+    // Border cells also hold the points clamped into them: their box reaches the bounds.
+    const double ylo = cy == 0 ? -1e30 : lower_.y() + cy * cell - margin;
+    const double yhi = cy == ny_ - 1 ? 1e30 : lower_.y() + (cy + 1) * cell + margin;
+    for (std::int64_t cx = std::max<std::int64_t>(x0, 0); cx <= std::min(x1, nx_ - 1); ++cx) {
+      const std::size_t c = static_cast<std::size_t>(row + cx);
+      if (cell_start_[c] == cell_start_[c + 1]) continue;
+      const double xlo = cx == 0 ? -1e30 : lower_.x() + cx * cell - margin;
+      const double xhi = cx == nx_ - 1 ? 1e30 : lower_.x() + (cx + 1) * cell + margin;
+      if (!keep_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi), static_cast<double>(cell_max_z_[c])))
+        continue;
+      for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
+        const Point& p = points_[i];
+        const float dx = p.x() - x, dy = p.y() - y;
+        if (dx * dx + dy * dy <= r2) f(p);
+      }
     }
   }
 }

@@ -15,8 +15,10 @@ namespace pe_rrtstar::ompl_layer {
 /// most `resolution` metres apart (tie it to the Surf-Plane radius: consecutive checks then
 /// cover the segment with overlapping planes), s2 included, s1 assumed valid as OMPL's
 /// contract says. Interior points and s2 are checked with the body heading along the motion
-/// (TerrainValidityChecker::isValid(state, yaw)). Thread-safe; it does not update OMPL's
-/// valid/invalid motion counters (they are unsynchronised).
+/// (TerrainValidityChecker::isValid(state, yaw)); the estimate-free checks
+/// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run over the whole segment
+/// first, so a segment through a known obstacle's inflation costs no estimate. Thread-safe;
+/// it does not update OMPL's valid/invalid motion counters (they are unsynchronised).
 class TerrainMotionValidator : public ompl::base::MotionValidator {
  public:
   /// \throws InputError if checker is null or resolution is not finite and > 0.

@@ -8,6 +8,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,10 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   bool isValid(const ompl::base::State* state, double yaw) const;
   double clearance(const ompl::base::State* state) const override;
 
+  /// The checks that need no estimate: bounds, finite coordinates, inflation. False means
+  /// isValid() is false too (at any heading); true decides nothing.
+  bool passesQuickChecks(const ompl::base::State* state) const;
+
   /// Terrain checks only (surface, obstacle, τ, inflation) of an estimate.
   bool terrainAdmissible(const TerrainEstimate& e) const;
   /// True if the body posed on e's S-Plane at one of `yaws` hits a rigid map point.
@@ -74,7 +79,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   const RobotBodyOptions& body() const { return body_; }
 
  private:
-  bool checkState(const ompl::base::State* state, const std::vector<double>& yaws) const;
+  bool checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const;
+  bool bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
 
   std::shared_ptr<const TerrainEstimator> estimator_;

@@ -1,0 +1,293 @@
+// bench_planner: PE-RRT* on a generated scene (hillside by default), timed over seeds.
+//
+//   bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S]
+//                 [--resolution M] [--size M] [--compare 0|1]
+//
+// Part 1, PE-RRT* alone, one run per planner seed 1..runs, each `--time` seconds (5 s):
+//   first  = wall time from solve() to the first exact solution (the estimator and
+//            problem are built before the clock starts, as in `perrt plan`; the estimate
+//            cache starts empty in every run);
+//   conv   = wall time until the best cost first came within 2% of that run's cost at the
+//            end of the run.
+// Part 2, PE-RRT* vs RRT*+PrevMap side by side, each for `--compare-time` seconds (5 s)
+// per seed:
+//   first  = time to the first exact solution (PrevMap's includes its grid build, as the
+//            paper counts it);
+//   total  = time until the planner's best cost first came within 2% of its own cost at
+//            the end of the run (the time it takes to settle on the path it returns);
+//   cost   = the returned path's d/(1−τ) recomputed with the pe estimator (so the two are
+//            comparable: PrevMap's internal cost reads its 0.1 m grid).
+// The best cost is read between iterations (through the termination condition, at most
+// every 0.2 ms), so times are exact to that and add no thread. Medians are printed.
+
+#include "pe_rrtstar/estimation/splane_estimator.h"
+#include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planner_factory.h"
+#include "pe_rrtstar/ompl/terrain_setup.h"
+#include "pe_rrtstar/ompl/traversability_objective.h"
+#include "pe_rrtstar/scene/scene.h"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace ob = ompl::base;
+namespace pl = pe_rrtstar::ompl_layer;
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Options {
+  std::string preset = "hillside";
+  std::uint64_t scene_seed = 1;
+  unsigned runs = 10;
+  double time = 5.0;
+  double compare_time = 5.0;
+  double resolution = 0.02;
+  double size = 0.0;
+  bool compare = true;
+  std::uint64_t planner_seed = 1;
+  unsigned iterations = 0;  ///< > 0: part 1 stops after this many iterations and prints CPU time
+};
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  std::map<std::string, std::string> args;
+  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
+  if (argc % 2 == 0) {
+    std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
+                 "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N]\n";
+    std::exit(2);
+  }
+  for (const auto& [key, value] : args) {
+    if (key == "--preset") o.preset = value;
+    else if (key == "--scene-seed") o.scene_seed = std::stoull(value);
+    else if (key == "--seed") o.planner_seed = std::stoull(value);
+    else if (key == "--iterations") o.iterations = static_cast<unsigned>(std::stoul(value));
+    else if (key == "--runs") o.runs = static_cast<unsigned>(std::stoul(value));
+    else if (key == "--time") o.time = std::stod(value);
+    else if (key == "--compare-time") o.compare_time = std::stod(value);
+    else if (key == "--resolution") o.resolution = std::stod(value);
+    else if (key == "--size") o.size = std::stod(value);
+    else if (key == "--compare") o.compare = value != "0";
+    else {
+      std::cerr << "bench_planner: unknown option " << key << "\n";
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+// The scene's map, trajectory and problem, built once; every run gets a fresh estimator.
+struct SceneInputs {
+  pe_rrtstar::Scene scene;
+  std::shared_ptr<const pe_rrtstar::PointCloudMap> map;
+  pe_rrtstar::EstimatorParameters params;
+};
+
+SceneInputs loadScene(const Options& o) {
+  pe_rrtstar::SceneOptions so;
+  so.resolution = o.resolution;
+  so.size_x = so.size_y = o.size;
+  SceneInputs in{pe_rrtstar::generateScene(pe_rrtstar::presetSpec(o.preset), o.scene_seed, so), nullptr, {}};
+  in.map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(in.scene.points));
+  in.params.base_height = in.scene.spec.drive.base_height;  // what the scene's scene.cfg sets
+  return in;
+}
+
+// As `perrt plan` builds it from the scene's scene.cfg (default robot, planner defaults).
+struct Problem {
+  std::shared_ptr<pe_rrtstar::SPlaneEstimator> estimator;
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;
+};
+
+Problem makeProblem(const SceneInputs& in, const std::string& planner_name) {
+  Problem p;
+  p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  for (int i = 0; i < 2; ++i) {
+    bounds.setLow(i, in.scene.lower[i]);
+    bounds.setHigh(i, in.scene.upper[i]);
+  }
+  space->setBounds(bounds);
+  p.si = std::make_shared<ob::SpaceInformation>(space);
+  pl::RobotBodyOptions body;
+  body.height = 0.4;  // RobotConfig's default
+  body.h_crit = in.params.traversability.h_crit;
+  auto obstacles = std::make_shared<pl::ObstacleSet>();
+  pl::installTerrainChecking(p.si, p.estimator, obstacles, body, in.map, in.params.surf.radius);
+  p.si->setup();
+  p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+  ob::ScopedState<> start(space), goal(space);
+  for (int i = 0; i < 2; ++i) {
+    start[i] = in.scene.start[i];
+    goal[i] = in.scene.goal[i];
+  }
+  p.pdef->addStartState(start);
+  auto goal_state = std::make_shared<ob::GoalState>(p.si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(0.3);
+  p.pdef->setGoal(goal_state);
+  p.pdef->setOptimizationObjective(std::make_shared<pl::TraversabilityObjective>(p.si, p.estimator));
+  pl::PlannerContext ctx;
+  ctx.estimator = p.estimator;
+  ctx.obstacles = obstacles;
+  ctx.prev_map.map = in.map;
+  ctx.prev_map.body = body;
+  ctx.prev_map.motion_resolution = in.params.surf.radius;
+  p.planner = pl::allocatePlanner(planner_name, p.si, ctx);
+  p.planner->setProblemDefinition(p.pdef);
+  p.planner->setup();
+  return p;
+}
+
+double bestCostOf(const ob::Planner& planner) {
+  const auto& props = planner.getPlannerProgressProperties();
+  const auto it = props.find("best cost REAL");
+  return it == props.end() ? kNaN : std::stod(it->second());
+}
+
+// The best-cost trace of one solve(): (seconds since the start, cost) at every change.
+struct Trace {
+  std::vector<std::pair<double, double>> points;
+  double cost = kNaN;  ///< of the returned path, recomputed with the pe estimator
+  bool exact = false;
+
+  double firstSolution() const { return points.empty() ? kNaN : points.front().first; }
+  double finalCost() const { return points.empty() ? kNaN : points.back().second; }
+  // First time the cost came within `ratio` of `target`.
+  double timeToWithin(double target, double ratio) const {
+    for (const auto& [t, c] : points)
+      if (c <= target * ratio) return t;
+    return kNaN;
+  }
+};
+
+unsigned iterationsOf(const ob::Planner& planner) {
+  const auto& props = planner.getPlannerProgressProperties();
+  const auto it = props.find("iterations INTEGER");
+  return it == props.end() ? 0u : static_cast<unsigned>(std::stoul(it->second()));
+}
+
+Trace runTimed(const Problem& p, double seconds, const pe_rrtstar::TerrainEstimator& pe_estimator,
+               unsigned max_iterations = 0) {
+  Trace trace;
+  const auto t0 = Clock::now();
+  double last_check = -1.0;
+  const ob::PlannerTerminationCondition ptc([&] {
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (t - last_check >= 2e-4) {
+      last_check = t;
+      const double c = bestCostOf(*p.planner);
+      if (std::isfinite(c) && (trace.points.empty() || c < trace.points.back().second)) trace.points.emplace_back(t, c);
+    }
+    return t >= seconds || (max_iterations > 0 && iterationsOf(*p.planner) >= max_iterations);
+  });
+  const ob::PlannerStatus status = p.planner->solve(ptc);
+  trace.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+  if (const auto path = p.pdef->getSolutionPath()) {
+    const auto& geometric = static_cast<const ompl::geometric::PathGeometric&>(*path);
+    trace.cost = pl::recomputePathCost(pe_estimator, geometric);
+  }
+  return trace;
+}
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string ms(double seconds) {
+  if (std::isnan(seconds)) return "    -";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << seconds * 1e3;
+  return os.str();
+}
+
+void runAlone(const SceneInputs& in, const Options& o) {
+  std::cout << "PE-RRT* alone, " << o.time << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations\n";
+  std::vector<double> first, conv;
+  for (unsigned seed = 1; seed <= o.runs; ++seed) {
+    const Problem p = makeProblem(in, "PERRTstar");
+    const std::clock_t cpu0 = std::clock();
+    const Trace t = runTimed(p, o.time, *p.estimator, o.iterations);
+    const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    first.push_back(t.firstSolution());
+    conv.push_back(t.timeToWithin(t.finalCost(), 1.02));
+    std::cout << "  " << std::setw(4) << seed << " " << std::setw(6) << ms(first.back()) << " " << std::setw(6)
+              << ms(conv.back()) << "  " << std::setw(8) << std::setprecision(4) << t.finalCost() << "  "
+              << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "\n";
+  }
+  std::cout << "  median first solution " << ms(median(first)) << " ms, within 2% of the " << o.time << "-s cost "
+            << ms(median(conv)) << " ms\n";
+}
+
+void runCompare(const SceneInputs& in, const Options& o) {
+  std::cout << "PE-RRT* vs RRT*+PrevMap, " << o.compare_time
+            << " s per run (ms; cost recomputed with the pe estimator):\n"
+               "  seed  PE first  PE total  PE cost  PM first  PM total  PM cost\n";
+  std::vector<double> pe_first, pe_total, pm_first, pm_total, pe_cost, pm_cost;
+  for (unsigned seed = 1; seed <= o.runs; ++seed) {
+    const Problem pe = makeProblem(in, "PERRTstar");
+    const Trace a = runTimed(pe, o.compare_time, *pe.estimator);
+    const Problem pm = makeProblem(in, "PrevMapRRTstar");
+    const Trace b = runTimed(pm, o.compare_time, *pe.estimator);
+    pe_first.push_back(a.firstSolution());
+    pe_total.push_back(a.timeToWithin(a.finalCost(), 1.02));
+    pe_cost.push_back(a.exact ? a.cost : kNaN);
+    pm_first.push_back(b.firstSolution());
+    pm_total.push_back(b.timeToWithin(b.finalCost(), 1.02));
+    pm_cost.push_back(b.exact ? b.cost : kNaN);
+    std::cout << "  " << std::setw(4) << seed << "  " << std::setw(8) << ms(pe_first.back()) << "  " << std::setw(8)
+              << ms(pe_total.back()) << "  " << std::setw(7) << std::setprecision(4) << pe_cost.back() << "  "
+              << std::setw(8) << ms(pm_first.back()) << "  " << std::setw(8) << ms(pm_total.back()) << "  "
+              << std::setw(7) << pm_cost.back() << "\n";
+  }
+  std::cout << "  median        " << std::setw(8) << ms(median(pe_first)) << "  " << std::setw(8)
+            << ms(median(pe_total)) << "  " << std::setw(7) << median(pe_cost) << "  " << std::setw(8)
+            << ms(median(pm_first)) << "  " << std::setw(8) << ms(median(pm_total)) << "  " << std::setw(7)
+            << median(pm_cost) << "\n";
+  std::cout << "  PE-RRT* / PrevMap: first solution " << std::setprecision(2)
+            << median(pe_first) / median(pm_first) * 100.0 << "%, total " << median(pe_total) / median(pm_total) * 100.0
+            << "% (paper: 63%)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parseOptions(argc, argv);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(o.planner_seed);  // once: OMPL ignores later calls; runs follow one sequence
+  const auto t0 = Clock::now();
+  const SceneInputs in = loadScene(o);
+  std::cout << "scene " << o.preset << " seed " << o.scene_seed << " at " << o.resolution << " m: "
+            << in.scene.points.size() << " points, " << (in.scene.upper - in.scene.lower).transpose()
+            << " m, start " << in.scene.start.transpose() << ", goal " << in.scene.goal.transpose() << " ("
+            << std::chrono::duration<double>(Clock::now() - t0).count() << " s to generate)\n";
+  if (o.runs > 0 && o.time > 0) runAlone(in, o);
+  if (o.compare && o.runs > 0) runCompare(in, o);
+  return 0;
+}

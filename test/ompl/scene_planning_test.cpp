@@ -1,0 +1,236 @@
+// Scene-based planning tests (label "slow"): PE-RRT* and its baselines on generated
+// hillside, garden and park scenes, judged against the scenes' ground truth.
+//
+// To stay well under a minute on two cores the scenes are 20 m × 20 m at 4 cm (the presets
+// are 30, 20 and 40 m at 2 cm); the estimator is told the map resolution (pf's sparsity
+// term uses it), nothing else is changed from the defaults `perrt plan` uses on a scene.
+
+#include "pe_rrtstar/estimation/splane_estimator.h"
+#include "pe_rrtstar/metrics/metrics.h"
+#include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planner_factory.h"
+#include "pe_rrtstar/ompl/terrain_setup.h"
+#include "pe_rrtstar/ompl/traversability_objective.h"
+#include "pe_rrtstar/scene/scene.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace ob = ompl::base;
+namespace pl = pe_rrtstar::ompl_layer;
+using pe_rrtstar::PathMetrics;
+
+constexpr double kResolution = 0.04;
+constexpr double kSize = 20.0;
+// Runs are bounded by iterations, not seconds, so that a loaded machine cannot change a
+// result: 300 iterations take about 1 s on this machine unloaded (bench_planner measures
+// the time). The 60 s bound only stops a runaway.
+constexpr unsigned kIterations = 300;
+constexpr double kRunawaySeconds = 60.0;
+
+// One generated scene with its map and ground truth, shared by the tests.
+struct TestScene {
+  pe_rrtstar::Scene scene;
+  std::shared_ptr<const pe_rrtstar::PointCloudMap> map;
+  std::unique_ptr<pe_rrtstar::GroundTruth> truth;
+};
+
+const TestScene& sceneOf(const std::string& preset, std::uint64_t seed) {
+  static std::map<std::pair<std::string, std::uint64_t>, std::unique_ptr<TestScene>> scenes;
+  auto& slot = scenes[{preset, seed}];
+  if (slot) return *slot;
+  pe_rrtstar::SceneOptions options;
+  options.resolution = kResolution;
+  options.size_x = options.size_y = kSize;
+  slot = std::make_unique<TestScene>();
+  slot->scene = pe_rrtstar::generateScene(pe_rrtstar::presetSpec(preset), seed, options);
+  slot->map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(slot->scene.points));
+  const pe_rrtstar::SceneTerrain& t = slot->scene.terrain;
+  slot->truth = std::make_unique<pe_rrtstar::GroundTruth>(pe_rrtstar::GroundTruth::sample(
+      slot->scene.lower, slot->scene.upper, 0.05, [&t](double x, double y) { return t.groundHeight(x, y); },
+      [&t](double x, double y) { return t.groundNormal(x, y); },
+      [&t](double x, double y) { return t.vegetation(x, y).height; }, t.obstacles()));
+  return *slot;
+}
+
+pe_rrtstar::EstimatorParameters parametersOf(const TestScene& s, pe_rrtstar::EstimatorMode mode) {
+  pe_rrtstar::EstimatorParameters p;
+  p.mode = mode;
+  p.base_height = s.scene.spec.drive.base_height;  // as the scene's scene.cfg sets it
+  p.map_resolution = kResolution;
+  return p;
+}
+
+pe_rrtstar::EstimatorMode modeOf(const std::string& planner) {
+  if (planner == "PFRRTstar") return pe_rrtstar::EstimatorMode::kPf;
+  if (planner == "ProRRTstar") return pe_rrtstar::EstimatorMode::kPro;
+  return pe_rrtstar::EstimatorMode::kPe;
+}
+
+struct RunResult {
+  bool exact = false;
+  std::vector<Eigen::Vector2d> path;
+  PathMetrics metrics;
+  double pe_cost = std::numeric_limits<double>::infinity();  ///< d/(1−τ) under the pe estimator
+};
+
+// Plans as `perrt plan` does on the scene's scene.cfg (default robot and planner settings).
+RunResult plan(const TestScene& s, const std::string& planner_name) {
+  const pe_rrtstar::EstimatorMode mode = modeOf(planner_name);
+  const auto params = parametersOf(s, mode);
+  const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
+  auto estimator =
+      std::make_shared<pe_rrtstar::SPlaneEstimator>(uses_map ? s.map : nullptr, s.scene.trajectory, params);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  for (int i = 0; i < 2; ++i) {
+    bounds.setLow(i, s.scene.lower[i]);
+    bounds.setHigh(i, s.scene.upper[i]);
+  }
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  pl::RobotBodyOptions body;
+  body.height = 0.4;  // RobotConfig's default
+  body.h_crit = params.traversability.h_crit;
+  auto obstacles = std::make_shared<pl::ObstacleSet>();
+  pl::installTerrainChecking(si, estimator, obstacles, body, uses_map ? s.map : nullptr, params.surf.radius);
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space), goal(space);
+  for (int i = 0; i < 2; ++i) {
+    start[i] = s.scene.start[i];
+    goal[i] = s.scene.goal[i];
+  }
+  pdef->addStartState(start);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(0.3);
+  pdef->setGoal(goal_state);
+  pdef->setOptimizationObjective(std::make_shared<pl::TraversabilityObjective>(si, estimator));
+  pl::PlannerContext ctx;
+  ctx.estimator = estimator;
+  ctx.obstacles = obstacles;
+  auto planner = pl::allocatePlanner(planner_name, si, ctx);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  RunResult r;
+  // Counts evaluations of the condition: the planner asks once an iteration.
+  auto evaluations = std::make_shared<unsigned>(0);
+  const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
+      ob::PlannerTerminationCondition([evaluations] { return ++*evaluations > kIterations; }),
+      ob::timedPlannerTerminationCondition(kRunawaySeconds));
+  r.exact = planner->solve(ptc) == ob::PlannerStatus::EXACT_SOLUTION;
+  if (const auto path = pdef->getSolutionPath()) {
+    r.path = pl::waypoints(static_cast<const ompl::geometric::PathGeometric&>(*path));
+    r.metrics = pe_rrtstar::evaluatePath(*s.truth, r.path);
+    if (mode == pe_rrtstar::EstimatorMode::kPe) {
+      r.pe_cost = pl::recomputePathCost(*estimator, r.path);
+    } else {
+      const pe_rrtstar::SPlaneEstimator pe(s.map, s.scene.trajectory, parametersOf(s, pe_rrtstar::EstimatorMode::kPe));
+      r.pe_cost = pl::recomputePathCost(pe, r.path);
+    }
+  }
+  return r;
+}
+
+void print(const std::string& what, const RunResult& r) {
+  std::cout << "  " << what << ": exact " << r.exact << ", length_3d " << r.metrics.length_3d << " m, pe cost "
+            << r.pe_cost << ", min clearance " << r.metrics.min_clearance << " m, collision "
+            << r.metrics.collision << ", max slope " << r.metrics.max_slope * 180.0 / M_PI
+            << " deg, max vegetation " << r.metrics.max_vegetation << " m\n";
+}
+
+class ScenePlanning : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(7);  // once, before any planner: the runs are one reproducible sequence
+  }
+};
+
+// Every PE-RRT* run solves exactly within its iterations (about 1 s unloaded), its path never puts the robot's centre into
+// a trunk or rock and never crosses vegetation above h_crit. Two further safety criteria do
+// not hold in every run with the default settings (measured, see docs/benchmarks.md
+// "## Planner"): a clearance of at least the robot radius (0.3 m) to every obstacle, and a
+// true slope of at most s_crit everywhere; they are counted and printed, not asserted.
+void expectSafePeRuns(const std::string& preset, const std::vector<std::uint64_t>& seeds) {
+  const pe_rrtstar::TraversabilityModel limits;
+  int radius_violations = 0, slope_violations = 0;
+  for (const std::uint64_t seed : seeds) {
+    SCOPED_TRACE(preset + " seed " + std::to_string(seed));
+    const TestScene& s = sceneOf(preset, seed);
+    const RunResult r = plan(s, "PERRTstar");
+    print(preset + " " + std::to_string(seed) + " PE-RRT*", r);
+    EXPECT_TRUE(r.exact);
+    ASSERT_FALSE(r.path.empty());
+    EXPECT_GT(r.metrics.min_clearance, 0.0) << "the path enters obstacle " << r.metrics.nearest_obstacle;
+    EXPECT_LE(r.metrics.max_vegetation, limits.h_crit);
+    radius_violations += r.metrics.collision;
+    slope_violations += r.metrics.max_slope > limits.s_crit;
+  }
+  std::cout << "  " << preset << ": " << radius_violations << "/" << seeds.size()
+            << " PE-RRT* paths closer than the robot radius to an obstacle, " << slope_violations << "/"
+            << seeds.size() << " steeper than s_crit somewhere\n";
+  ::testing::Test::RecordProperty(preset + "_radius_violations", std::to_string(radius_violations));
+  ::testing::Test::RecordProperty(preset + "_slope_violations", std::to_string(slope_violations));
+}
+
+TEST_F(ScenePlanning, PeRrtStarSolvesSafelyOnHillside) { expectSafePeRuns("hillside", {1, 2}); }
+TEST_F(ScenePlanning, PeRrtStarSolvesSafelyInGarden) { expectSafePeRuns("garden", {1, 2}); }
+TEST_F(ScenePlanning, PeRrtStarSolvesSafelyInPark) { expectSafePeRuns("park", {1, 2}); }
+
+// The paper's hillside claims, over seeds. Pro-RRT* (no map: it sees no tree) collides with
+// a tree in some runs: asserted. PE-RRT* shorter and cheaper than PF-RRT* (which detours
+// around grass it takes for ground): does not hold on these scenes at 1 s (see
+// docs/benchmarks.md "## Planner"), so the numbers are printed, not asserted.
+TEST_F(ScenePlanning, HillsideBaselinesAgainstPeRrtStar) {
+  const std::vector<std::uint64_t> seeds = {1, 2, 3};
+  double pe_length = 0, pf_length = 0, pe_cost = 0, pf_cost = 0;
+  int pf_finite = 0, pro_collisions = 0;
+  for (const std::uint64_t seed : seeds) {
+    const TestScene& s = sceneOf("hillside", seed);
+    const RunResult pe = plan(s, "PERRTstar");
+    const RunResult pf = plan(s, "PFRRTstar");
+    const RunResult pro = plan(s, "ProRRTstar");
+    print("hillside " + std::to_string(seed) + " PE-RRT* ", pe);
+    print("hillside " + std::to_string(seed) + " PF-RRT* ", pf);
+    print("hillside " + std::to_string(seed) + " Pro-RRT*", pro);
+    ASSERT_TRUE(pe.exact && pf.exact) << "seed " << seed;
+    pe_length += pe.metrics.length_3d;
+    pf_length += pf.metrics.length_3d;
+    if (std::isfinite(pf.pe_cost)) {
+      ++pf_finite;
+      pe_cost += pe.pe_cost;
+      pf_cost += pf.pe_cost;
+    }
+    pro_collisions += !pro.path.empty() && pro.metrics.collision;
+  }
+  const double n = static_cast<double>(seeds.size());
+  std::cout << "  hillside mean length_3d: PE " << pe_length / n << " m, PF " << pf_length / n
+            << " m; mean pe cost over the " << pf_finite << " runs where PF's path is finite under pe: PE "
+            << (pf_finite ? pe_cost / pf_finite : NAN) << ", PF " << (pf_finite ? pf_cost / pf_finite : NAN)
+            << "; Pro-RRT* collisions " << pro_collisions << "/" << seeds.size() << "\n";
+  EXPECT_GE(pro_collisions, 1) << "no Pro-RRT* path came within the robot radius of an obstacle";
+  RecordProperty("pe_mean_length_3d", std::to_string(pe_length / n));
+  RecordProperty("pf_mean_length_3d", std::to_string(pf_length / n));
+  RecordProperty("pro_collisions", std::to_string(pro_collisions));
+}
+
+}  // namespace
