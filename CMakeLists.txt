@@ -22,6 +22,7 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/CompilerWarnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/Fuzzing.cmake)
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(src)

@@ -100,6 +100,12 @@ void generateMissingScene(const pe_rrtstar::PlanConfig& config) {
   const auto* preset = config.file.find("scene", "preset");
   const auto* seed = config.file.find("scene", "seed");
   if (fs::exists(config.problem.map) || !preset || !seed) return;
+  // Only where [problem] names the scene's own files: a mistyped or other map path must be a
+  // "no such file" error, not a scene written over whatever lives in that directory.
+  const fs::path map_path(config.problem.map);
+  if (map_path.filename() != "map.pcd" ||
+      fs::path(config.problem.trajectory).lexically_normal() != (map_path.parent_path() / "trajectory.tum").lexically_normal())
+    return;
   pe_rrtstar::SceneOptions options;
   if (const auto* r = config.file.find("scene", "resolution")) {
     if (!pe_rrtstar::parseDouble(r->value, options.resolution)) pe_rrtstar::throwEntryError(*r, "not a number");

@@ -1,7 +1,10 @@
 #include "pe_rrtstar/estimation/proprioception.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/plane/orientation.h"
+
+#include <algorithm>
 
 namespace pe_rrtstar {
 
@@ -17,6 +20,20 @@ Proprioception::Proprioception(const std::vector<Pose>& poses, double base_heigh
     : base_height_(base_height), gp_(2, 3, window, fit) {
   if (poses.empty()) throw InputError("proprioception: the trajectory has no pose");
   offer(poses);
+  // Poses that never moved (all at one spot, or closer together than the window's spacing)
+  // leave the GP a single training location: it would fit its length scales to nothing and
+  // extrapolate that one contact over the whole map with confidence.
+  if (poses.size() >= 2 && window.capacity >= 2) {
+    const Eigen::MatrixXd xy = gp_.window().inputs();
+    double spread = 0.0;
+    for (Eigen::Index i = 1; i < xy.rows(); ++i) spread = std::max(spread, (xy.row(i) - xy.row(0)).norm());
+    if (!(spread > 0.0)) {
+      const Eigen::Vector3d& p = poses.front().position;
+      throw InputError("proprioception: all " + std::to_string(poses.size()) + " poses of the trajectory are at (" +
+                       formatShortest(p.x()) + ", " + formatShortest(p.y()) + "), within the training spacing of " +
+                       formatShortest(window.spacing) + " m: the robot never drove, so its poses say nothing about the ground");
+    }
+  }
   gp_.refit();
 }
 

@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -19,7 +20,11 @@ constexpr std::size_t kMaxHeaderLines = 1000;
 // Bounds the memory PCL will allocate for one cloud (the points of a 100 km² scan at 2 cm).
 constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 31;
 
-[[noreturn]] void fail(const std::string& path, const std::string& kind, const std::string& what) {
+// `what` may quote the file's bytes: anything but printable ASCII is shown as '?', so that a
+// binary file's message stays readable on a terminal.
+[[noreturn]] void fail(const std::string& path, const std::string& kind, std::string what) {
+  for (char& c : what)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   throw InputError("map '" + path + "': not a valid " + kind + " file: " + what);
 }
 
@@ -91,7 +96,7 @@ void checkPcdFields(const PcdHeader& h, const std::string& path) {
   if (!h.has_width) fail(path, k, "no WIDTH line");
   if (!h.has_points) fail(path, k, "no POINTS line");
   if (h.points > kMaxPoints) fail(path, k, "POINTS " + std::to_string(h.points) + " exceeds the limit of " + std::to_string(kMaxPoints));
-  if (h.height == 0 || h.width * h.height != h.points)
+  if (h.width > kMaxPoints || h.height > kMaxPoints || h.height == 0 || h.width * h.height != h.points)
     fail(path, k, "WIDTH " + std::to_string(h.width) + " x HEIGHT " + std::to_string(h.height) + " != POINTS " + std::to_string(h.points));
 }
 
@@ -118,6 +123,40 @@ PcdHeader readPcdHeader(std::ifstream& in, const std::string& path) {
   fail(path, k, "no DATA line in the header");
 }
 
+// PCL's header parser does not stop at the DATA line: it reads on, skips empty lines and
+// '#' comments, and parses a line whose first word begins with a header keyword as a header
+// line (so binary data that happens to start with "COLUMNS" or "SIZE" redefines the fields,
+// and PCL then reads past its buffers). True if the data starts like that. Leaves `in` where
+// it was; reads no more than the first word of a line into memory.
+bool dataStartsLikeAHeaderLine(std::ifstream& in) {
+  static const char* const kKeywords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
+                                          "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  const auto start = in.tellg();
+  bool header = false;
+  for (;;) {
+    int c = in.get();
+    if (c == std::char_traits<char>::eof()) break;
+    if (c == '\n') continue;  // an empty line: PCL reads the next one
+    while (c != '\n' && c != std::char_traits<char>::eof() && std::isspace(c)) c = in.get();
+    std::string word;
+    while (c != '\n' && c != std::char_traits<char>::eof() && !std::isspace(c) && word.size() < 16) {
+      word += static_cast<char>(c);
+      c = in.get();
+    }
+    if (word.empty()) break;  // a blank line ends PCL's header
+    if (word[0] == '#') {     // a comment: PCL skips it and reads the next line
+      if (c != '\n') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+      continue;
+    }
+    for (const char* k : kKeywords)
+      if (word.compare(0, std::strlen(k), k) == 0) header = true;
+    break;
+  }
+  in.clear();
+  in.seekg(start);
+  return header;
+}
+
 }  // namespace
 
 void checkPcdFile(const std::string& path) {
@@ -126,6 +165,9 @@ void checkPcdFile(const std::string& path) {
   PcdHeader h = readPcdHeader(in, path);
   if (h.count.empty()) h.count.assign(h.fields.size(), 1);
   checkPcdFields(h, path);
+  if (dataStartsLikeAHeaderLine(in))
+    fail(path, k, "the data after the DATA line begins like a header line (a keyword such as FIELDS or SIZE, "
+                  "possibly after comments or empty lines), which PCL's reader would misparse");
   std::uint64_t point_size = 0, values = 0;
   for (std::size_t i = 0; i < h.fields.size(); ++i) {
     point_size += h.size[i] * h.count[i];
@@ -197,9 +239,13 @@ void checkPlyFile(const std::string& path) {
       const std::uint64_t s = plyTypeSize(t[1]);
       if (s == 0) fail(path, k, "property '" + t[2] + "' has unknown type '" + t[1] + "'");
       elements.back().properties.push_back(t[2]);
-      elements.back().record_size += s;
+      // A list property makes the record size variable (the max marker): keep the marker.
+      if (elements.back().record_size != std::numeric_limits<std::uint64_t>::max()) elements.back().record_size += s;
     } else if (t[0] == "property" && !elements.empty() && t.size() == 5 && t[1] == "list") {
       if (plyTypeSize(t[2]) == 0 || plyTypeSize(t[3]) == 0) fail(path, k, "list property '" + t[4] + "' has an unknown type");
+      // PCL's reader aborts (an assertion) on the content of a list in the vertex element.
+      if (elements.back().name == "vertex")
+        fail(path, k, "the vertex element has a list property ('" + t[4] + "'), which point clouds do not have");
       elements.back().properties.push_back(t[4]);
       elements.back().record_size = std::numeric_limits<std::uint64_t>::max();
     } else {

@@ -11,6 +11,10 @@ namespace {
 
 bool isFinite(const Eigen::Vector3d& p) { return p.allFinite(); }
 
+// Local coordinates are float: a cloud wider than this (10 000 km) is corrupt, not a map, and
+// its points would overflow the float frame and the index's cell arithmetic.
+constexpr double kMaxExtent = 1e7;
+
 // The rounded centre of the finite points' bounding box: whole metres, so that the
 // subtraction is exact and origins are readable.
 Eigen::Vector3d chooseOrigin(const std::vector<Eigen::Vector3d>& points) {
@@ -39,7 +43,12 @@ PointCloudMap PointCloudMap::fromPoints(const std::vector<Eigen::Vector3d>& poin
   std::vector<Eigen::Vector3f> local;
   local.reserve(points.size());
   for (const auto& p : points) {
-    if (isFinite(p)) local.push_back((p - origin).cast<float>());
+    if (!isFinite(p)) continue;
+    if (!((p - origin).cwiseAbs().array() <= kMaxExtent).all())
+      throw InputError("the cloud spans more than " + std::to_string(2 * kMaxExtent / 1000) +
+                       " km (a point lies at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                       std::to_string(p.z()) + ")): corrupt coordinates, not a map");
+    local.push_back((p - origin).cast<float>());
   }
   report.dropped_non_finite = points.size() - local.size();
   return PointCloudMap(std::move(local), origin, std::move(report), options);
@@ -48,7 +57,12 @@ PointCloudMap PointCloudMap::fromPoints(const std::vector<Eigen::Vector3d>& poin
 PointCloudMap PointCloudMap::load(const std::string& path, const PointCloudMapOptions& options) {
   MapLoadReport file_report;
   const std::vector<Eigen::Vector3d> points = detail::readCloudFile(path, file_report);
-  PointCloudMap map = fromPoints(points, options);
+  PointCloudMap map;
+  try {
+    map = fromPoints(points, options);
+  } catch (const InputError& e) {
+    throw InputError("map '" + path + "': " + e.what());
+  }
   map.report_.path = file_report.path;
   map.report_.format = file_report.format;
   if (map.empty())
