@@ -36,6 +36,7 @@ struct PlannerSummary {
   unsigned runs = 0, exact = 0, collisions = 0, scored = 0;
   double length_sum = 0.0, clearance_sum = 0.0, time_sum = 0.0;
   unsigned timed = 0, cleared = 0;  // cleared: runs with a finite clearance (an obstacle exists)
+  std::string failure;  // why the planner could not run at all (e.g. its view of the goal)
 };
 
 double number(const std::map<std::string, std::string>& m, const std::string& key) {
@@ -140,7 +141,9 @@ std::string table(const std::vector<PlannerSummary>& rows) {
   os << std::fixed << std::setprecision(3)
      << "| scene | planner | path length (m) | safety degree (m) | computation time (s) | success rate | collisions |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::string notes;
   for (const auto& r : rows) {
+    if (!r.failure.empty()) notes += "\n- " + r.planner + " on " + r.scene + " did not run: " + r.failure;
     os << "| " << r.scene << " | " << r.planner << " | ";
     if (r.scored) os << r.length_sum / r.scored << " | ";
     else os << "– | ";
@@ -150,6 +153,7 @@ std::string table(const std::vector<PlannerSummary>& rows) {
     else os << "–";
     os << " | " << r.exact << "/" << r.runs << " | " << r.collisions << "/" << r.scored << " |\n";
   }
+  if (!notes.empty()) os << notes << "\n";
   return os.str();
 }
 
@@ -191,8 +195,20 @@ int runBenchmark(const std::vector<std::string>& args) {
       const std::string log = logPath(config, planner);
       std::cout << "perrt benchmark: " << planner << " × " << config.benchmark.run_count << " runs of "
                 << config.benchmark.time_limit << " s on " << path << "\n";
-      rows.push_back(benchmarkPlanner(config, inputs, registry, planner, truth, log));
-      logs.push_back(log);
+      try {
+        rows.push_back(benchmarkPlanner(config, inputs, registry, planner, truth, log));
+        logs.push_back(log);
+      } catch (const pe_rrtstar::InputError& e) {
+        // A baseline may see the start or goal as untraversable (pro mode far from the
+        // drive): that is a result, every run failed, not a reason to stop the benchmark.
+        PlannerSummary failed;
+        failed.scene = sceneName(config);
+        failed.planner = planner;
+        failed.runs = config.benchmark.run_count;
+        failed.failure = e.what();
+        std::cerr << "perrt benchmark: " << planner << " cannot run: " << e.what() << "\n";
+        rows.push_back(failed);
+      }
     }
     if (markdown.empty()) markdown = (fs::path(config.benchmark.output).parent_path() / "table1.md").string();
   }
