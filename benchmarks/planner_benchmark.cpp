@@ -22,6 +22,7 @@
 
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
@@ -123,13 +124,7 @@ struct Problem {
 Problem makeProblem(const SceneInputs& in, const std::string& planner_name) {
   Problem p;
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  for (int i = 0; i < 2; ++i) {
-    bounds.setLow(i, in.scene.lower[i]);
-    bounds.setHigh(i, in.scene.upper[i]);
-  }
-  space->setBounds(bounds);
+  auto space = pl::makePlanarStateSpace(in.scene.lower, in.scene.upper);
   p.si = std::make_shared<ob::SpaceInformation>(space);
   pl::RobotBodyOptions body;
   body.height = 0.4;  // RobotConfig's default

@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/scene/scene.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
@@ -41,14 +42,7 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeSpace(const pe_rrtstar::Pl
     throw InputError(c.file.source() + ": [problem] bounds are required without a map (pro mode)");
   }
   if (!(lo.array() < hi.array()).all()) throw InputError(c.file.source() + ": the planning bounds are empty");
-  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-  ompl::base::RealVectorBounds bounds(2);
-  bounds.setLow(0, lo.x());
-  bounds.setLow(1, lo.y());
-  bounds.setHigh(0, hi.x());
-  bounds.setHigh(1, hi.y());
-  space->setBounds(bounds);
-  return space;
+  return pe_rrtstar::ompl_layer::makePlanarStateSpace(lo, hi);
 }
 
 // Start and goal must lie in the bounds and be traversable there: a clear error beats a

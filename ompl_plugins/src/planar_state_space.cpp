@@ -16,6 +16,14 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const Poi
   if (!(lo.array() < hi.array()).all())
     throw InputError("planar state space: a margin of " + std::to_string(margin) +
                      " m leaves no area inside the map's bounds");
+  return makePlanarStateSpace(lo, hi);
+}
+
+std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const Eigen::Vector2d& lo,
+                                                                       const Eigen::Vector2d& hi) {
+  if (!lo.allFinite() || !hi.allFinite() || !(lo.array() < hi.array()).all())
+    throw InputError("planar state space: the box (" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) +
+                     ") – (" + std::to_string(hi.x()) + ", " + std::to_string(hi.y()) + ") has no area");
   auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
   ompl::base::RealVectorBounds bounds(2);
   bounds.setLow(0, lo.x());

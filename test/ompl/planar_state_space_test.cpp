@@ -24,5 +24,13 @@ TEST(PlanarStateSpace, EmptyMapOrTooLargeMarginIsAnError) {
   EXPECT_THROW(ompl_layer::makePlanarStateSpace(map, -0.1), InputError);
 }
 
+TEST(PlanarStateSpace, FromABox) {
+  const auto space = ompl_layer::makePlanarStateSpace(Eigen::Vector2d(-1.0, 2.0), Eigen::Vector2d(3.0, 5.5));
+  EXPECT_EQ(space->getBounds().low[0], -1.0);
+  EXPECT_EQ(space->getBounds().high[1], 5.5);
+  EXPECT_THROW(ompl_layer::makePlanarStateSpace(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1)), InputError);
+  EXPECT_THROW(ompl_layer::makePlanarStateSpace(Eigen::Vector2d(0, NAN), Eigen::Vector2d(1, 1)), InputError);
+}
+
 }  // namespace
 }  // namespace pe_rrtstar

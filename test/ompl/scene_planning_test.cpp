@@ -8,6 +8,7 @@
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/metrics/metrics.h"
 #include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
@@ -97,13 +98,7 @@ RunResult plan(const TestScene& s, const std::string& planner_name) {
   const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
   auto estimator =
       std::make_shared<pe_rrtstar::SPlaneEstimator>(uses_map ? s.map : nullptr, s.scene.trajectory, params);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  for (int i = 0; i < 2; ++i) {
-    bounds.setLow(i, s.scene.lower[i]);
-    bounds.setHigh(i, s.scene.upper[i]);
-  }
-  space->setBounds(bounds);
+  auto space = pl::makePlanarStateSpace(s.scene.lower, s.scene.upper);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   pl::RobotBodyOptions body;
   body.height = 0.4;  // RobotConfig's default

@@ -17,4 +17,9 @@ namespace pe_rrtstar::ompl_layer {
 std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const PointCloudMap& map,
                                                                        double margin);
 
+/// The same space over the box [lower, upper] (metres, input frame).
+/// \throws InputError if a corner is not finite or the box has no area.
+std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const Eigen::Vector2d& lower,
+                                                                       const Eigen::Vector2d& upper);
+
 }  // namespace pe_rrtstar::ompl_layer
