@@ -182,8 +182,9 @@ int runPlan(const std::vector<std::string>& args) {
   const bool exact = problem.pdef->hasExactSolution();
   const bool solved = problem.pdef->hasSolution();
   std::vector<pe_rrtstar::TerrainEstimate> path;
-  for (const auto& w : solutionWaypoints(problem)) path.push_back(problem.estimator->estimate(w.x(), w.y()));
-  const double cost = solved ? pe_rrtstar::ompl_layer::recomputePathCost(*problem.estimator, solutionWaypoints(problem))
+  const std::vector<Eigen::Vector2d> waypoints = solutionWaypoints(problem);
+  for (const auto& w : waypoints) path.push_back(problem.estimator->estimate(w.x(), w.y()));
+  const double cost = solved ? pe_rrtstar::ompl_layer::recomputePathCost(*problem.estimator, waypoints)
                              : INFINITY;
   ompl::base::PlannerData data(problem.si);
   problem.planner->getPlannerData(data);
