@@ -18,6 +18,21 @@ double heading(const ompl::base::State* s1, const ompl::base::State* s2) {
   return std::atan2(b->values[1] - a->values[1], b->values[0] - a->values[0]);
 }
 
+// Whether valid(i) holds for every i in 1..steps, asked in coarse-to-fine order: `steps`
+// (s2) first, then the points at odd multiples of the largest power-of-two stride, then of
+// half that stride, down to 1. Each point is asked once; an invalid stretch of the segment
+// is met after a few points instead of after all the points before it.
+template <class Valid>
+bool allValidCoarseToFine(unsigned int steps, const Valid& valid) {
+  if (!valid(steps)) return false;
+  unsigned int stride = 1;
+  while (stride <= steps / 2) stride *= 2;
+  for (; stride >= 1; stride /= 2)
+    for (unsigned int i = stride; i < steps; i += 2 * stride)
+      if (!valid(i)) return false;
+  return true;
+}
+
 }  // namespace
 
 TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
@@ -30,14 +45,17 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
                      std::to_string(resolution) + ")");
 }
 
+unsigned int TerrainMotionValidator::stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const {
+  return std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(s1, s2) / resolution_)));
+}
+
 // Two passes with the same check points: first the checks that need no estimate (bounds,
 // inflation of the known obstacles) over the whole segment, then the full check, in order,
 // only before the first point that failed them. The result is the sequential answer, but a
 // segment through a known obstacle's inflation costs no estimate and no body check.
 unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2,
                                                       unsigned int& steps) const {
-  const double length = si_->distance(s1, s2);
-  steps = std::max(1u, static_cast<unsigned int>(std::ceil(length / resolution_)));
+  steps = stepsOf(s1, s2);
   const double yaw = heading(s1, s2);
   const ompl::base::StateSpace& space = *si_->getStateSpace();
   ompl::base::State* probe = si_->allocState();
@@ -56,9 +74,24 @@ unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s
   return bad != 0 ? bad : quick_bad;
 }
 
+// The same check points as firstInvalidStep, but only the verdict is wanted: the quick
+// checks over the whole segment, then the full ones coarse to fine. The verdict does not
+// depend on the order (an estimate depends only on its location); the cost does: half the
+// planner's edge checks fail, and a failing edge now usually fails on an early point.
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  unsigned int steps = 0;
-  return firstInvalidStep(s1, s2, steps) == 0;
+  const unsigned int steps = stepsOf(s1, s2);
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
+  ompl::base::State* probe = si_->allocState();
+  const auto at = [&](unsigned int i) {
+    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
+    return probe;
+  };
+  bool valid = true;
+  for (unsigned int i = 1; i <= steps && valid; ++i) valid = checker_->passesQuickChecks(at(i));
+  const double yaw = heading(s1, s2);
+  valid = valid && allValidCoarseToFine(steps, [&](unsigned int i) { return checker_->isValid(at(i), yaw); });
+  si_->freeState(probe);
+  return valid;
 }
 
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,

@@ -105,6 +105,33 @@ TEST_F(TerrainChecker, MotionValidatorStopsAtTheWall) {
   EXPECT_THROW(ompl_layer::TerrainMotionValidator(scene.si, scene.checker, 0.0), InputError);
 }
 
+// The verdict-only check (coarse to fine) and the one that reports the last valid state
+// (in order) ask the same points, so they agree on every segment; near-misses of the wall
+// and of a known obstacle's inflation included.
+TEST_F(TerrainChecker, BothMotionChecksGiveTheSameVerdict) {
+  // Check points 0.25 m apart and a strip of impassable grass 0.3 m wide: every point must
+  // be asked, or a segment across the strip can slip between two of them.
+  const test::Scene coarse{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.25};
+  coarse.obstacles->add(3.0, 3.0);
+  terrain->grass_lo = {6.0, 0.0};
+  terrain->grass_hi = {6.3, 4.0};
+  terrain->grass_tau = 0.97;
+  const auto mv = coarse.si->getMotionValidator();
+  ompl::RNG rng(5);
+  ompl::base::ScopedState<> last(coarse.si->getStateSpace());
+  int invalid = 0;
+  for (int k = 0; k < 400; ++k) {
+    auto a = coarse.state(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 4.0));
+    auto b = coarse.state(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 4.0));
+    std::pair<ompl::base::State*, double> lv{last.get(), 0.0};
+    const bool verdict = mv->checkMotion(a.get(), b.get());
+    ASSERT_EQ(verdict, mv->checkMotion(a.get(), b.get(), lv)) << "segment " << k;
+    invalid += !verdict;
+  }
+  EXPECT_GT(invalid, 40);  // the segments do meet the wall, the grass and the obstacle
+  EXPECT_LT(invalid, 360);
+}
+
 // A flat map with a trunk at (2, 2): rigid points higher than h_crit within the body.
 class BodyChecker : public ::testing::Test {
  protected:
