@@ -93,14 +93,26 @@ BENCHMARK(BM_CylinderQuery);
 void BM_SurfPlaneFit(benchmark::State& state) {
   const auto q = queries(4096);
   const pe_rrtstar::SurfPlaneFitter fitter(map(), pe_rrtstar::SurfPlaneOptions{});
-  std::vector<Eigen::Vector3f> scratch;
+  pe_rrtstar::SurfPlaneWorkspace workspace;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(fitter.fit(q[i].x(), q[i].y(), scratch));
+    benchmark::DoNotOptimize(fitter.fit(q[i].x(), q[i].y(), workspace));
     i = (i + 1) % q.size();
   }
 }
 BENCHMARK(BM_SurfPlaneFit);
+
+// The same fits without a workspace: what a caller pays for each fit allocating its buffers.
+void BM_SurfPlaneFitOwnBuffers(benchmark::State& state) {
+  const auto q = queries(4096);
+  const pe_rrtstar::SurfPlaneFitter fitter(map(), pe_rrtstar::SurfPlaneOptions{});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fitter.fit(q[i].x(), q[i].y()));
+    i = (i + 1) % q.size();
+  }
+}
+BENCHMARK(BM_SurfPlaneFitOwnBuffers);
 
 // PCL's RANSAC (plane model, same 2 cm threshold, 100 iterations, no refinement) on the
 // points of the same cylinders: the reference the lean fit is compared with.

@@ -1,6 +1,7 @@
 #include "pe_rrtstar/estimation/splane_estimator.h"
 
 #include "estimate_cache.h"
+#include "workspace_pool.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/estimation/fusion.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -32,7 +33,7 @@ double heightVariance(const PointCloudMap& map) {
 
 SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const std::vector<Pose>& trajectory,
                                  const EstimatorParameters& parameters)
-    : map_(std::move(map)), params_(parameters) {
+    : map_(std::move(map)), params_(parameters), workspaces_(std::make_unique<WorkspacePool<SurfPlaneWorkspace>>()) {
   params_.validate();
   if (!map_ && params_.mode != EstimatorMode::kPro)
     throw InputError(std::string("estimator: mode '") + estimatorModeName(params_.mode) + "' needs a map");
@@ -54,9 +55,9 @@ void SPlaneEstimator::fitDepth() {
   Eigen::MatrixXd inputs(xy.rows(), 2);
   Eigen::VectorXd depth(xy.rows()), noise(xy.rows());
   Eigen::Index n = 0;
-  std::vector<Eigen::Vector3f> scratch;
+  SurfPlaneWorkspace workspace;
   for (Eigen::Index i = 0; i < xy.rows(); ++i) {
-    const SurfPlane surf = fitter_->fit(xy(i, 0), xy(i, 1), scratch);
+    const SurfPlane surf = fitter_->fit(xy(i, 0), xy(i, 1), workspace);
     if (!surf.valid()) continue;
     inputs.row(n) = xy.row(i);
     depth(n) = surf.z() - y(i, 0);
@@ -102,7 +103,7 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   e.x = x;
   e.y = y;
   e.pro = proWithMapPrior(x, y);
-  e.surf = fitter_->fit(x, y);
+  e.surf = fitter_->fit(x, y, *workspaces_->lease());
   if (!e.surf.valid()) return e;  // no map here: nothing to stand on that we know of
   e.has_surface = true;
   e.ep = depth_->epPlane(e.surf);
@@ -156,7 +157,7 @@ TerrainEstimate SPlaneEstimator::computePf(double x, double y) const {
   TerrainEstimate e;
   e.x = x;
   e.y = y;
-  e.surf = fitter_->fit(x, y);
+  e.surf = fitter_->fit(x, y, *workspaces_->lease());
   if (!e.surf.valid()) return e;
   e.has_surface = true;
   e.support = planeOf(e.surf);

@@ -189,10 +189,10 @@ class Footprint {
 // RANSAC: the candidate with the largest inlier footprint (ties: more inlier points).
 // Iterations adapt to the footprint ratio, the probability that a cell-first sample is an
 // inlier.
-bool ransac(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& o, std::uint64_t seed, Plane& best) {
+bool ransac(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& o, std::uint64_t seed,
+            Footprint& footprint, Plane& best) {
   SplitMix64 rng(seed);
   const double cos_max_tilt = std::cos(o.max_tilt);
-  thread_local Footprint footprint;  // reused: no allocation per fit
   footprint.build(pts, o.radius, o.inlier_threshold);
   const double cells = static_cast<double>(footprint.occupiedCells());
   std::pair<std::size_t, std::size_t> best_score{0, 0};
@@ -214,6 +214,17 @@ bool ransac(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& o, 
 
 }  // namespace
 
+struct SurfPlaneWorkspace::Buffers {
+  std::vector<Eigen::Vector3f> cylinder;  // the map's points of the queried cylinder
+  std::vector<Eigen::Vector3d> centred;   // the same, centred on the query, in double
+  Footprint footprint;
+};
+
+SurfPlaneWorkspace::SurfPlaneWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+SurfPlaneWorkspace::~SurfPlaneWorkspace() = default;
+SurfPlaneWorkspace::SurfPlaneWorkspace(SurfPlaneWorkspace&&) noexcept = default;
+SurfPlaneWorkspace& SurfPlaneWorkspace::operator=(SurfPlaneWorkspace&&) noexcept = default;
+
 void SurfPlaneOptions::validate() const {
   if (!(radius > 0.0) || !std::isfinite(radius)) invalid("radius", radius, "must be a finite length > 0 m");
   if (min_points < 3) invalid("min_points", static_cast<double>(min_points), "must be at least 3");
@@ -230,6 +241,12 @@ void SurfPlaneOptions::validate() const {
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed) {
+  SurfPlaneWorkspace workspace;
+  return fitSurfPlane(points, x, y, options, seed, workspace);
+}
+
+SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
+                       const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
   SurfPlane result;
   result.points = points.size();
   result.center = {x, y, 0.0};
@@ -241,13 +258,13 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   for (const auto& p : points) z0 += p.z();
   z0 /= static_cast<double>(points.size());
   const Eigen::Vector3d offset(x, y, z0);
-  thread_local std::vector<Eigen::Vector3d> buffer;  // reused: no allocation per fit
-  std::vector<Eigen::Vector3d>& pts = buffer;
-  pts.clear();
-  for (const auto& p : points) pts.push_back(p.cast<double>() - offset);
+  SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
+  std::vector<Eigen::Vector3d>& pts = buffers.centred;
+  pts.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) pts[i] = points[i].cast<double>() - offset;
 
   Plane plane;
-  if (!ransac(pts, options, seed, plane) || !refine(pts, options.inlier_threshold, plane) ||
+  if (!ransac(pts, options, seed, buffers.footprint, plane) || !refine(pts, options.inlier_threshold, plane) ||
       !refine(pts, options.inlier_threshold, plane)) {
     result.status = SurfPlaneStatus::kDegenerate;
     return result;
@@ -292,16 +309,17 @@ SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOption
 }
 
 SurfPlane SurfPlaneFitter::fit(double x, double y) const {
-  thread_local std::vector<Eigen::Vector3f> scratch;  // keeps its capacity: no allocation per fit
-  return fit(x, y, scratch);
+  SurfPlaneWorkspace workspace;
+  return fit(x, y, workspace);
 }
 
-SurfPlane SurfPlaneFitter::fit(double x, double y, std::vector<Eigen::Vector3f>& scratch) const {
-  scratch.clear();
-  map_.cylinderQuery(x, y, options_.radius, scratch);
+SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace) const {
+  std::vector<Eigen::Vector3f>& cylinder = workspace.buffers().cylinder;
+  cylinder.clear();
+  map_.cylinderQuery(x, y, options_.radius, cylinder);
   const Eigen::Vector3d& o = map_.origin();
   const std::uint64_t seed = mixSeed(mixSeed(options_.seed, bitsOf(x)), bitsOf(y));
-  SurfPlane plane = fitSurfPlane(scratch, x - o.x(), y - o.y(), options_, seed);
+  SurfPlane plane = fitSurfPlane(cylinder, x - o.x(), y - o.y(), options_, seed, workspace);
   plane.center += o;
   return plane;
 }

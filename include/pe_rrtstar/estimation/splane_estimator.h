@@ -16,6 +16,8 @@
 namespace pe_rrtstar {
 
 class EstimateCache;
+template <class Workspace>
+class WorkspacePool;
 
 /// Estimates the rigid ground under vegetation at 2D locations from a point-cloud map and
 /// the robot's previous trajectory (paper IV-C), in one of three modes:
@@ -65,6 +67,7 @@ class SPlaneEstimator : public TerrainEstimator {
   std::optional<VegetationDepth> depth_;
   double map_height_variance_ = 0.0;  // m², 0 without a map
   std::unique_ptr<EstimateCache> cache_;
+  std::unique_ptr<WorkspacePool<SurfPlaneWorkspace>> workspaces_;  // of the Surf-Plane fits
 };
 
 }  // namespace pe_rrtstar

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -59,6 +60,23 @@ struct SurfPlane {
   double z() const { return center.z(); }
 };
 
+/// Reusable buffers for Surf-Plane fits. A fit that is given one allocates nothing once the
+/// buffers have grown to the largest cylinder seen; without one, each fit allocates its own.
+/// Not thread-safe: use one workspace per thread. Its contents are private to the fit.
+class SurfPlaneWorkspace {
+ public:
+  SurfPlaneWorkspace();
+  ~SurfPlaneWorkspace();
+  SurfPlaneWorkspace(SurfPlaneWorkspace&&) noexcept;
+  SurfPlaneWorkspace& operator=(SurfPlaneWorkspace&&) noexcept;
+
+  struct Buffers;  ///< Defined in the implementation only.
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
+
 /// Fits the Surf-Plane to `points` (any frame, metres) around (x, y).
 ///
 /// RANSAC over 3-point samples (iterations adapted to the inlier ratio, steep candidates
@@ -73,7 +91,12 @@ struct SurfPlane {
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed);
 
-/// Fits Surf-Planes on a map. Thread-safe: fit() is const and keeps no state.
+/// As above, with `workspace`'s buffers.
+SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
+                       const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace);
+
+/// Fits Surf-Planes on a map. Thread-safe: fit() is const and keeps no state (a workspace
+/// passed to it belongs to the calling thread).
 class SurfPlaneFitter {
  public:
   /// \throws InputError if the options are invalid. The map must outlive the fitter.
@@ -84,8 +107,8 @@ class SurfPlaneFitter {
   /// any order and on any thread.
   SurfPlane fit(double x, double y) const;
 
-  /// As fit(x, y), reusing `scratch` for the queried points (no allocation once warm).
-  SurfPlane fit(double x, double y, std::vector<Eigen::Vector3f>& scratch) const;
+  /// As fit(x, y), with `workspace`'s buffers (no allocation once warm).
+  SurfPlane fit(double x, double y, SurfPlaneWorkspace& workspace) const;
 
   const SurfPlaneOptions& options() const { return options_; }
   const PointCloudMap& map() const { return map_; }
