@@ -22,14 +22,10 @@
 
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/ompl/path_cost.h"
-#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
-#include "pe_rrtstar/ompl/terrain_setup.h"
-#include "pe_rrtstar/ompl/traversability_objective.h"
+#include "pe_rrtstar/ompl/terrain_problem.h"
 #include "pe_rrtstar/scene/scene.h"
 
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -124,33 +120,22 @@ struct Problem {
 Problem makeProblem(const SceneInputs& in, const std::string& planner_name) {
   Problem p;
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
-  auto space = pl::makePlanarStateSpace(in.scene.lower, in.scene.upper);
-  p.si = std::make_shared<ob::SpaceInformation>(space);
-  pl::RobotBodyOptions body;
-  body.height = 0.4;  // RobotConfig's default
-  body.h_crit = in.params.traversability.h_crit;
-  auto obstacles = std::make_shared<pl::ObstacleSet>();
-  pl::installTerrainChecking(p.si, p.estimator, obstacles, body, in.map, in.params.surf.radius);
-  p.si->setup();
-  p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
-  ob::ScopedState<> start(space), goal(space);
-  for (int i = 0; i < 2; ++i) {
-    start[i] = in.scene.start[i];
-    goal[i] = in.scene.goal[i];
-  }
-  p.pdef->addStartState(start);
-  auto goal_state = std::make_shared<ob::GoalState>(p.si);
-  goal_state->setState(goal);
-  goal_state->setThreshold(0.3);
-  p.pdef->setGoal(goal_state);
-  p.pdef->setOptimizationObjective(std::make_shared<pl::TraversabilityObjective>(p.si, p.estimator));
-  pl::PlannerContext ctx;
-  ctx.estimator = p.estimator;
-  ctx.obstacles = obstacles;
-  ctx.prev_map.map = in.map;
-  ctx.prev_map.body = body;
-  ctx.prev_map.motion_resolution = in.params.surf.radius;
-  p.planner = pl::allocatePlanner(planner_name, p.si, ctx);
+  pl::TerrainProblemInputs inputs;
+  inputs.estimator = p.estimator;
+  inputs.map = in.map;
+  inputs.lower = in.scene.lower;
+  inputs.upper = in.scene.upper;
+  inputs.body.height = 0.4;  // RobotConfig's default
+  inputs.body.h_crit = in.params.traversability.h_crit;
+  inputs.motion_resolution = in.params.surf.radius;
+  inputs.start = in.scene.start;
+  inputs.goal = in.scene.goal;
+  inputs.threshold = 0.3;  // [problem] threshold's default
+  inputs.check_endpoint_terrain = false;  // PrevMap's view may reject an endpoint: a failed run
+  const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
+  p.si = problem.si;
+  p.pdef = problem.pdef;
+  p.planner = pl::allocatePlanner(planner_name, p.si, problem.planner_context);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();
   return p;

@@ -15,6 +15,7 @@ target_sources(pe_rrtstar_ompl PRIVATE
   src/terrain_validity_checker.cpp
   src/terrain_motion_validator.cpp
   src/terrain_setup.cpp
+  src/terrain_problem.cpp
   src/traversability_objective.cpp
   src/path_cost.cpp
   src/perrtstar.cpp

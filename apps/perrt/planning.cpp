@@ -3,33 +3,25 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/scene/scene.h"
-#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
-#include "pe_rrtstar/ompl/terrain_setup.h"
-#include "pe_rrtstar/ompl/traversability_objective.h"
-
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include "pe_rrtstar/ompl/terrain_problem.h"
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace perrt {
 namespace {
 
 using pe_rrtstar::InputError;
 
-std::string point(const Eigen::Vector2d& p) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "(" << p.x() << ", " << p.y() << ")";
-  return os.str();
-}
-
-std::shared_ptr<ompl::base::RealVectorStateSpace> makeSpace(const pe_rrtstar::PlanConfig& c,
-                                                            const pe_rrtstar::PointCloudMap* map) {
+// The planning box: [problem] bounds, else the map's shrunk by the Surf-Plane radius (so
+// that a plane around any sampled state lies inside the map).
+std::pair<Eigen::Vector2d, Eigen::Vector2d> planningBounds(const pe_rrtstar::PlanConfig& c,
+                                                           const pe_rrtstar::PointCloudMap* map) {
   Eigen::Vector2d lo, hi;
   if (c.problem.bounds_low) {
     lo = *c.problem.bounds_low;
@@ -42,23 +34,7 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeSpace(const pe_rrtstar::Pl
     throw InputError(c.file.source() + ": [problem] bounds are required without a map (pro mode)");
   }
   if (!(lo.array() < hi.array()).all()) throw InputError(c.file.source() + ": the planning bounds are empty");
-  return pe_rrtstar::ompl_layer::makePlanarStateSpace(lo, hi);
-}
-
-// Start and goal must lie in the bounds and be traversable there: a clear error beats a
-// planner that silently finds nothing.
-void checkEndpoint(const char* what, const Eigen::Vector2d& p, const ompl::base::RealVectorStateSpace& space,
-                   const pe_rrtstar::TerrainEstimator& estimator, const std::string& source) {
-  const auto& b = space.getBounds();
-  if (!p.allFinite() || p.x() < b.low[0] || p.x() > b.high[0] || p.y() < b.low[1] || p.y() > b.high[1])
-    throw InputError(source + ": the " + what + " " + point(p) + " lies outside the planning bounds " +
-                     point({b.low[0], b.low[1]}) + " – " + point({b.high[0], b.high[1]}));
-  const pe_rrtstar::TerrainEstimate e = estimator.estimate(p.x(), p.y());
-  if (!e.has_surface) throw InputError(source + ": the " + what + " " + point(p) + " has no surface in the map");
-  if (e.obstacle) throw InputError(source + ": the " + what + " " + point(p) + " is on an obstacle");
-  if (e.traversability >= 1.0)
-    throw InputError(source + ": the " + what + " " + point(p) + " is not traversable (tau = " +
-                     std::to_string(e.traversability) + ")");
+  return {lo, hi};
 }
 
 void setPlannerParameters(ompl::base::Planner& planner, const std::vector<pe_rrtstar::IniEntry>& entries) {
@@ -71,7 +47,15 @@ void setPlannerParameters(ompl::base::Planner& planner, const std::vector<pe_rrt
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       pe_rrtstar::throwEntryError(e, "unknown parameter of planner '" + planner.getName() + "' (known: " + known + ")");
     }
-    if (!params.setParam(e.key, e.value))
+    bool accepted = false;
+    try {
+      accepted = params.setParam(e.key, e.value);
+    } catch (const InputError& error) {  // a checking setter: its message names the limits
+      pe_rrtstar::throwEntryError(e, error.what());
+    } catch (const std::runtime_error& error) {  // OMPL's parser: not a number it reads ("nan", "x")
+      pe_rrtstar::throwEntryError(e, "not a value planner '" + planner.getName() + "' reads (" + error.what() + ")");
+    }
+    if (!accepted)
       pe_rrtstar::throwEntryError(e, "rejected by planner '" + planner.getName() + "' (range " +
                                          params[e.key].getRangeSuggestion() + ")");
   }
@@ -145,42 +129,24 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
       params.mode == pe_rrtstar::EstimatorMode::kPro ? nullptr : inputs.map, inputs.trajectory, params);
   p.estimator_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  auto space = makeSpace(config, inputs.map.get());
-  p.si = std::make_shared<ompl::base::SpaceInformation>(space);
-  pe_rrtstar::ompl_layer::RobotBodyOptions body;
-  body.length = config.robot.length;
-  body.width = config.robot.width;
-  body.height = config.robot.height;
-  body.h_crit = params.traversability.h_crit;
-  p.obstacles = std::make_shared<pe_rrtstar::ompl_layer::ObstacleSet>();
-  pe_rrtstar::ompl_layer::installTerrainChecking(p.si, p.estimator, p.obstacles, body,
-                                                 params.mode == pe_rrtstar::EstimatorMode::kPro ? nullptr : inputs.map,
-                                                 params.surf.radius);
-  p.si->setup();
-  checkEndpoint("start", config.problem.start, *space, *p.estimator, config.file.source());
-  checkEndpoint("goal", config.problem.goal, *space, *p.estimator, config.file.source());
-
-  p.pdef = std::make_shared<ompl::base::ProblemDefinition>(p.si);
-  ompl::base::ScopedState<> start(space), goal(space);
-  start[0] = config.problem.start.x();
-  start[1] = config.problem.start.y();
-  goal[0] = config.problem.goal.x();
-  goal[1] = config.problem.goal.y();
-  p.pdef->addStartState(start);
-  auto goal_state = std::make_shared<ompl::base::GoalState>(p.si);
-  goal_state->setState(goal);
-  goal_state->setThreshold(config.problem.threshold);
-  p.pdef->setGoal(goal_state);
-  auto objective = std::make_shared<pe_rrtstar::ompl_layer::TraversabilityObjective>(p.si, p.estimator);
-  p.pdef->setOptimizationObjective(objective);
-
-  pe_rrtstar::ompl_layer::PlannerContext ctx;
-  ctx.estimator = p.estimator;
-  ctx.obstacles = p.obstacles;
-  ctx.prev_map.map = params.mode == pe_rrtstar::EstimatorMode::kPro ? nullptr : inputs.map;
-  ctx.prev_map.body = body;
-  ctx.prev_map.motion_resolution = params.surf.radius;
-  p.planner = registry.allocate(planner_name, p.si, ctx);
+  pe_rrtstar::ompl_layer::TerrainProblemInputs in;
+  in.estimator = p.estimator;
+  in.map = params.mode == pe_rrtstar::EstimatorMode::kPro ? nullptr : inputs.map;
+  std::tie(in.lower, in.upper) = planningBounds(config, inputs.map.get());
+  in.body.length = config.robot.length;
+  in.body.width = config.robot.width;
+  in.body.height = config.robot.height;
+  in.body.h_crit = params.traversability.h_crit;
+  in.motion_resolution = params.surf.radius;
+  in.start = config.problem.start;
+  in.goal = config.problem.goal;
+  in.threshold = config.problem.threshold;
+  in.origin = config.file.source();
+  pe_rrtstar::ompl_layer::TerrainProblem problem = pe_rrtstar::ompl_layer::makeTerrainProblem(in);
+  p.obstacles = problem.obstacles;
+  p.si = problem.si;
+  p.pdef = problem.pdef;
+  p.planner = registry.allocate(planner_name, p.si, problem.planner_context);
   setPlannerParameters(*p.planner, config.planner.parameters);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();

@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// One builder for a terrain planning problem: space, checking, start, goal and objective.
+
+#include "pe_rrtstar/estimation/terrain_estimate.h"
+#include "pe_rrtstar/map/point_cloud_map.h"
+#include "pe_rrtstar/ompl/obstacle_set.h"
+#include "pe_rrtstar/ompl/planner_factory.h"
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+#include "pe_rrtstar/ompl/traversability_objective.h"
+
+#include <Eigen/Core>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <memory>
+#include <string>
+
+namespace pe_rrtstar::ompl_layer {
+
+/// What makeTerrainProblem() needs (lengths in metres, input frame).
+struct TerrainProblemInputs {
+  std::shared_ptr<const TerrainEstimator> estimator;  ///< Required; the planner's mode.
+  /// The map of the robot-body check and of PrevMapRRTstar's grid; null (pro mode) skips
+  /// the body check.
+  std::shared_ptr<const PointCloudMap> map;
+  Eigen::Vector2d lower = Eigen::Vector2d::Zero();  ///< Planning box, lower corner.
+  Eigen::Vector2d upper = Eigen::Vector2d::Zero();  ///< Planning box, upper corner.
+  RobotBodyOptions body;
+  double motion_resolution = 0.15;  ///< Edge check step (the Surf-Plane radius in perrt).
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  double threshold = 0.3;  ///< Goal radius: a state this close to `goal` solves.
+  /// True: a start or goal with no surface, on an obstacle or with τ >= 1 is an InputError.
+  /// False leaves it to the planner, which then finds nothing: for comparing baselines
+  /// whose view of the terrain may reject an endpoint (a failed run, not bad input).
+  bool check_endpoint_terrain = true;
+  /// Prefixes every error about the inputs (e.g. the configuration file naming them).
+  std::string origin = "terrain problem";
+};
+
+/// A problem ready for a planner: allocate one with `planner_context`, then
+/// setProblemDefinition(pdef) and setup().
+struct TerrainProblem {
+  ompl::base::SpaceInformationPtr si;  ///< Set up, with the terrain checker and motion validator.
+  ompl::base::ProblemDefinitionPtr pdef;  ///< Start, GoalState with threshold, objective.
+  std::shared_ptr<ObstacleSet> obstacles;  ///< Shared by the checker and the planner.
+  std::shared_ptr<TraversabilityObjective> objective;  ///< d/(1−τ) with the inputs' estimator.
+  PlannerContext planner_context;  ///< Estimator, obstacles and PrevMap's map/body/resolution.
+};
+
+/// Builds the bounded planar space, installs terrain checking (installTerrainChecking),
+/// sets the space up, checks the endpoints and builds the problem definition.
+/// \throws InputError (message starting with `origin`) for a null estimator, a box without
+///         area, a non-positive or non-finite threshold, a start or goal outside the box, or
+///         (with check_endpoint_terrain) one with no surface, on an obstacle or with τ >= 1
+///         (a planner would silently find nothing); installTerrainChecking's errors for
+///         invalid body options.
+TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
+
+}  // namespace pe_rrtstar::ompl_layer

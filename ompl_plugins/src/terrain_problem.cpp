@@ -1,0 +1,93 @@
+#include "pe_rrtstar/ompl/terrain_problem.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
+#include "pe_rrtstar/ompl/terrain_setup.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace pe_rrtstar::ompl_layer {
+namespace {
+
+std::string point(const Eigen::Vector2d& p) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "(" << p.x() << ", " << p.y() << ")";
+  return os.str();
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+// The checks that need no space: each names the input and its value.
+void validateInputs(const TerrainProblemInputs& in) {
+  if (!in.estimator) throw InputError(in.origin + ": no terrain estimator (null)");
+  if (!in.lower.allFinite() || !in.upper.allFinite() || !(in.lower.array() < in.upper.array()).all())
+    throw InputError(in.origin + ": the planning bounds " + point(in.lower) + " – " + point(in.upper) +
+                     " have no area");
+  if (!std::isfinite(in.threshold) || !(in.threshold > 0.0))
+    throw InputError(in.origin + ": the goal threshold must be finite and > 0 m (got " + number(in.threshold) + ")");
+}
+
+// Start and goal must lie in the bounds and be traversable there: a clear error beats a
+// planner that silently finds nothing.
+void checkEndpoint(const char* what, const Eigen::Vector2d& p, const TerrainProblemInputs& in) {
+  const std::string where = in.origin + ": the " + what + " " + point(p);
+  if (!p.allFinite() || (p.array() < in.lower.array()).any() || (p.array() > in.upper.array()).any())
+    throw InputError(where + " lies outside the planning bounds " + point(in.lower) + " – " + point(in.upper));
+  if (!in.check_endpoint_terrain) return;
+  const TerrainEstimate e = in.estimator->estimate(p.x(), p.y());
+  if (!e.has_surface) throw InputError(where + " has no surface in the map");
+  if (e.obstacle) throw InputError(where + " is on an obstacle");
+  if (e.traversability >= 1.0)
+    throw InputError(where + " is not traversable (tau = " + std::to_string(e.traversability) + ")");
+}
+
+ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in,
+                                                const ompl::base::SpaceInformationPtr& si,
+                                                const ompl::base::OptimizationObjectivePtr& objective) {
+  auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+  ompl::base::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  for (int i = 0; i < 2; ++i) {
+    start[i] = in.start[i];
+    goal[i] = in.goal[i];
+  }
+  pdef->addStartState(start);
+  auto goal_state = std::make_shared<ompl::base::GoalState>(si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(in.threshold);
+  pdef->setGoal(goal_state);
+  pdef->setOptimizationObjective(objective);
+  return pdef;
+}
+
+}  // namespace
+
+TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
+  validateInputs(in);
+  TerrainProblem p;
+  p.si = std::make_shared<ompl::base::SpaceInformation>(makePlanarStateSpace(in.lower, in.upper));
+  p.obstacles = std::make_shared<ObstacleSet>();
+  installTerrainChecking(p.si, in.estimator, p.obstacles, in.body, in.map, in.motion_resolution);
+  p.si->setup();
+  checkEndpoint("start", in.start, in);
+  checkEndpoint("goal", in.goal, in);
+  p.objective = std::make_shared<TraversabilityObjective>(p.si, in.estimator);
+  p.pdef = makeDefinition(in, p.si, p.objective);
+  p.planner_context.estimator = in.estimator;
+  p.planner_context.obstacles = p.obstacles;
+  p.planner_context.prev_map.map = in.map;
+  p.planner_context.prev_map.body = in.body;
+  p.planner_context.prev_map.motion_resolution = in.motion_resolution;
+  return p;
+}
+
+}  // namespace pe_rrtstar::ompl_layer

@@ -1,0 +1,130 @@
+// makeTerrainProblem: the one wiring of a terrain planning problem, and its input errors.
+
+#include "pe_rrtstar/ompl/terrain_problem.h"
+
+#include "analytic_terrain.h"
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/terrain_validity_checker.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace pe_rrtstar {
+namespace {
+
+using ompl_layer::makeTerrainProblem;
+using ompl_layer::TerrainProblemInputs;
+
+TerrainProblemInputs inputsOn(const std::shared_ptr<const test::AnalyticTerrain>& t) {
+  TerrainProblemInputs in;
+  in.estimator = t;
+  in.lower = t->lo;
+  in.upper = t->hi;
+  in.start = {1.0, 1.0};
+  in.goal = {9.0, 5.5};
+  in.threshold = 0.3;
+  in.motion_resolution = 0.05;
+  in.origin = "test.cfg";
+  return in;
+}
+
+// The InputError's message, or "" if none is thrown.
+std::string errorOf(const TerrainProblemInputs& in) {
+  try {
+    makeTerrainProblem(in);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectError(const TerrainProblemInputs& in, const std::vector<std::string>& parts) {
+  const std::string e = errorOf(in);
+  ASSERT_FALSE(e.empty()) << "no error";
+  EXPECT_EQ(e.rfind("test.cfg: ", 0), 0u) << e;
+  for (const auto& p : parts) EXPECT_NE(e.find(p), std::string::npos) << "want '" << p << "' in: " << e;
+}
+
+TEST(TerrainProblem, WiresSpaceCheckerGoalObjectiveAndContext) {
+  const auto terrain = test::wallTerrain();
+  const auto in = inputsOn(terrain);
+  const auto p = makeTerrainProblem(in);
+  ASSERT_TRUE(p.si && p.pdef && p.obstacles && p.objective);
+  EXPECT_TRUE(p.si->isSetup());
+  const auto* space = p.si->getStateSpace()->as<ompl::base::RealVectorStateSpace>();
+  EXPECT_DOUBLE_EQ(space->getBounds().high[0], 10.0);
+  EXPECT_DOUBLE_EQ(space->getBounds().high[1], 6.0);
+  const auto checker =
+      std::dynamic_pointer_cast<const ompl_layer::TerrainValidityChecker>(p.si->getStateValidityChecker());
+  ASSERT_TRUE(checker);
+  EXPECT_EQ(checker->obstacles(), p.obstacles);  // shared with the planner through the context
+  EXPECT_EQ(checker->estimator(), in.estimator);
+  ASSERT_EQ(p.pdef->getStartStateCount(), 1u);
+  EXPECT_DOUBLE_EQ(p.pdef->getStartState(0)->as<ompl::base::RealVectorStateSpace::StateType>()->values[0], 1.0);
+  const auto* goal = p.pdef->getGoal()->as<ompl::base::GoalState>();
+  EXPECT_DOUBLE_EQ(goal->getThreshold(), 0.3);
+  EXPECT_DOUBLE_EQ(goal->getState()->as<ompl::base::RealVectorStateSpace::StateType>()->values[1], 5.5);
+  EXPECT_EQ(p.pdef->getOptimizationObjective(), p.objective);
+  EXPECT_EQ(p.planner_context.estimator, in.estimator);
+  EXPECT_EQ(p.planner_context.obstacles, p.obstacles);
+  EXPECT_DOUBLE_EQ(p.planner_context.prev_map.motion_resolution, 0.05);
+}
+
+TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto p = makeTerrainProblem(inputsOn(test::wallTerrain()));
+  const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
+  planner->setProblemDefinition(p.pdef);
+  planner->setup();
+  unsigned n = 0;
+  const ompl::base::PlannerTerminationCondition ptc([&n] { return ++n > 6000; });
+  EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
+  const auto terrain = test::wallTerrain();
+  auto in = inputsOn(terrain);
+  in.estimator = nullptr;
+  expectError(in, {"no terrain estimator"});
+
+  in = inputsOn(terrain);
+  in.start = {11.0, 1.0};
+  expectError(in, {"the start (11, 1) lies outside the planning bounds (0, 0) – (10, 6)"});
+  in = inputsOn(terrain);
+  in.goal = {std::nan(""), 1.0};
+  expectError(in, {"the goal (nan, 1)", "outside the planning bounds"});
+
+  for (const double t : {0.0, -0.3, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    in = inputsOn(terrain);
+    in.threshold = t;
+    expectError(in, {"goal threshold must be finite and > 0 m (got "});
+  }
+  in = inputsOn(terrain);
+  in.threshold = -0.3;
+  expectError(in, {"(got -0.3)"});
+
+  in = inputsOn(terrain);
+  in.upper = in.lower;
+  expectError(in, {"the planning bounds (0, 0) – (0, 0) have no area"});
+
+  in = inputsOn(terrain);
+  in.goal = {5.0, 2.0};  // inside a disc of the wall
+  expectError(in, {"the goal (5, 2) is on an obstacle"});
+  in.check_endpoint_terrain = false;  // left to the planner
+  EXPECT_EQ(errorOf(in), "");
+
+  in = inputsOn(terrain);
+  in.body.length = -1.0;
+  EXPECT_THROW(makeTerrainProblem(in), InputError);  // installTerrainChecking's own message
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
