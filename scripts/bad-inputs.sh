@@ -116,12 +116,15 @@ plan "goal threshold -0.3" --set problem.threshold=-0.3
 plan "robot length 0" --set robot.length=0
 plan "robot width -1" --set robot.width=-1
 plan "planner range -1" --set planner.range=-1 --set planner.time_limit=3
+plan "planner goal_bias 2" --set planner.goal_bias=2
+plan "planner rewire_factor -1" --set planner.rewire_factor=-1
 plan "alphas 0.9 + 0.3 + 0.3" --set estimator.alpha_slope=0.9
 plan "unknown planner" --set planner.name=RRTsharp
 plan "unknown planner parameter" --set planner.rnage=0.5
 plan "unknown estimator parameter" --set estimator.radius=0.5
 plan "unknown section" --set extra.key=1
 plan "plugin_path does not exist" --set planner.plugin_path=/nope
+plan "plugin_path is a file" --set "planner.plugin_path=$perrt"
 plan "plugin_path holds a library that is not a plugin" --set "planner.plugin_path=$work/notplugin"
 plan "plugin_path holds a .so that is not a library" --set "planner.plugin_path=$work/textso"
 plan "time limit 0" --set planner.time_limit=0

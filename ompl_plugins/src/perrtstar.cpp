@@ -68,6 +68,11 @@ PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<
                      "0,1");
   declareParam<double>("inflation_radius", this, &PERRTstar::setInflationRadius, &PERRTstar::getInflationRadius,
                        "0.:0.05:10.");
+  // Re-declared so that setting them by name goes through the checking setters.
+  declareParam<double>("range", this, &PERRTstar::setRange, &PERRTstar::getRange, "0.:1.:10000.");
+  declareParam<double>("goal_bias", this, &PERRTstar::setGoalBias, &PERRTstar::getGoalBias, "0.:.05:1.");
+  declareParam<double>("rewire_factor", this, &PERRTstar::setRewireFactor, &PERRTstar::getRewireFactor,
+                       "1.0:0.01:2.0");
   addPlannerProgressProperty("obstacles INTEGER", [this] { return std::to_string(numObstacles()); });
   addPlannerProgressProperty("pruned nodes INTEGER", [this] { return std::to_string(numPrunedNodes()); });
 }
@@ -77,6 +82,25 @@ void PERRTstar::setInflationRadius(double radius) {
     throw InputError(getName() + ": inflation_radius must be finite and >= 0 m (got " + std::to_string(radius) + ")");
   inflation_radius_ = radius;
   if (obstacles_) obstacles_->setInflationRadius(radius);
+}
+
+void PERRTstar::setRange(double distance) {
+  if (!(distance >= 0.0) || !std::isfinite(distance))
+    throw InputError(getName() + ": range must be 0 (automatic) or finite and > 0 m (got " +
+                     std::to_string(distance) + ")");
+  ompl::geometric::InformedRRTstar::setRange(distance);
+}
+
+void PERRTstar::setGoalBias(double bias) {
+  if (!(bias >= 0.0 && bias <= 1.0))
+    throw InputError(getName() + ": goal_bias must be in [0, 1] (got " + std::to_string(bias) + ")");
+  ompl::geometric::InformedRRTstar::setGoalBias(bias);
+}
+
+void PERRTstar::setRewireFactor(double factor) {
+  if (!(factor >= 1.0) || !std::isfinite(factor))
+    throw InputError(getName() + ": rewire_factor must be finite and >= 1 (got " + std::to_string(factor) + ")");
+  ompl::geometric::InformedRRTstar::setRewireFactor(factor);
 }
 
 void PERRTstar::setup() {

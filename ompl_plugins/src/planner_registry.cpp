@@ -67,7 +67,10 @@ std::size_t PlannerRegistry::loadSearchPath(const std::vector<std::string>& conf
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) {
       if (dir == fallback) continue;
-      throw InputError("plugin directory '" + dir + "' does not exist (from PE_RRTSTAR_PLUGIN_PATH or the configuration)");
+      // A file where a directory is expected is a different mistake from a missing one.
+      const bool exists = std::filesystem::exists(dir, ec);
+      throw InputError("plugin directory '" + dir + "' " + (exists ? "is not a directory" : "does not exist") +
+                       " (from PE_RRTSTAR_PLUGIN_PATH or the configuration)");
     }
     for (const std::string& file : pluginFiles(dir)) {
       const bool already = std::any_of(plugins_.begin(), plugins_.end(), [&](const LoadedPlugin& p) {

@@ -159,6 +159,7 @@ TEST_F(BadInput, UnknownSectionAndEstimatorParameter) {
 
 TEST_F(BadInput, PluginPathsThatHoldNoPlugin) {
   expectFailure("--set planner.plugin_path=/nope", {"plugin directory '/nope' does not exist"});
+  expectFailure("--set 'planner.plugin_path=" + kPerrt + "'", {"is not a directory"});
   fs::create_directories(path("textso"));
   test::writeText(path("textso/libfake.so"), "not a library\n");
   expectFailure("--set 'planner.plugin_path=" + path("textso") + "'", {"libfake.so", "not a loadable shared library"});
@@ -169,6 +170,16 @@ TEST_F(BadInput, PluginPathsThatHoldNoPlugin) {
   fs::copy_file(core, path("notplugin/libnot_a_plugin.so"), fs::copy_options::overwrite_existing);
   expectFailure("--set 'planner.plugin_path=" + path("notplugin") + "'",
                 {"libnot_a_plugin.so", "not a pe_rrtstar planner plugin"});
+}
+
+// Issue 8: OMPL's own setters take any value; PE-RRT*'s reject these, naming the entry.
+TEST_F(BadInput, PlannerParametersOutOfRange) {
+  expectFailure("--set planner.goal_bias=2", {"planner.goal_bias = '2'", "PERRTstar: goal_bias must be in [0, 1]"});
+  expectFailure("--set planner.rewire_factor=-1", {"planner.rewire_factor = '-1'", "rewire_factor must be"});
+  expectFailure("--set planner.range=-3", {"planner.range = '-3'", "range must be 0 (automatic)"});
+  expectFailure("--set planner.range=nan", {"planner.range = 'nan'", "not a value planner 'PERRTstar' reads"});
+  expectFailure("--set planner.inflation_radius=-1", {"planner.inflation_radius = '-1'", "inflation_radius must be"});
+  expectFailure("--set planner.name=PFRRTstar --set planner.goal_bias=-0.1", {"PFRRTstar: goal_bias must be"});
 }
 
 TEST_F(BadInput, NonPositiveOrNonFiniteTimeLimit) {

@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
+#include "pe_rrtstar/ompl/planner_factory.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 namespace pe_rrtstar {
 namespace {
@@ -309,12 +315,75 @@ TEST(PERRTstarParams, SetByNameThroughParamSet) {
   EXPECT_FALSE(params.setParams({{"no_such_parameter", "1"}}));
   EXPECT_FALSE(params.setParam("no_such_parameter", "1"));
   EXPECT_THROW(params.setParam("inflation_radius", "-1"), InputError);
+  EXPECT_DOUBLE_EQ(planner.getInflationRadius(), 0.4);  // a rejected value changes nothing
   planner.setProblemDefinition(scene.pdef);
   planner.setup();
   EXPECT_DOUBLE_EQ(scene.obstacles->inflationRadius(), 0.4);  // pushed to the shared set
   const auto props = planner.getPlannerProgressProperties();
   for (const char* p : {"best cost REAL", "iterations INTEGER", "obstacles INTEGER", "pruned nodes INTEGER"})
     EXPECT_EQ(props.count(p), 1u) << p;
+}
+
+// Issue 8: RRTstar's setters accept any value; PE-RRT* and its two estimator baselines
+// reject out-of-range ones by name, with planner, parameter and value in the message.
+TEST(PERRTstarParams, OutOfRangeValuesAreClearErrors) {
+  auto terrain = test::wallTerrain();
+  test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+  ompl_layer::PlannerContext ctx;
+  ctx.estimator = terrain;
+  ctx.obstacles = scene.obstacles;
+  // (OMPL's ParamSet cannot parse "nan" or "inf": it throws a std::runtime_error itself.)
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"goal_bias", "2"},        {"goal_bias", "-0.1"}, {"rewire_factor", "-1"}, {"rewire_factor", "0.5"},
+      {"rewire_factor", "0"},    {"range", "-3"},       {"range", "-0.001"},     {"inflation_radius", "-1"}};
+  for (const char* name : {"PERRTstar", "PFRRTstar", "ProRRTstar"}) {
+    const auto planner = ompl_layer::allocatePlanner(name, scene.si, ctx);
+    auto& params = planner->params();
+    for (const auto& [key, value] : bad) {
+      const std::string before = params[key].getValue();
+      try {
+        params.setParam(key, value);
+        ADD_FAILURE() << name << " accepted " << key << " = " << value;
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(std::string(name) + ": " + key + " must be", 0), 0u) << what;
+        EXPECT_NE(what.find("(got "), std::string::npos) << what;
+      }
+      EXPECT_EQ(params[key].getValue(), before) << name << " " << key << " changed by a rejected value";
+    }
+  }
+  PERRTstar planner(scene.si, terrain, scene.obstacles);
+  EXPECT_THROW(planner.setRange(-3.0), InputError);  // the C++ setters check too
+  EXPECT_THROW(planner.setGoalBias(2.0), InputError);
+  EXPECT_THROW(planner.setRewireFactor(-1.0), InputError);
+  for (const double v : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(planner.setRange(v), InputError);
+    EXPECT_THROW(planner.setGoalBias(v), InputError);
+    EXPECT_THROW(planner.setRewireFactor(v), InputError);
+  }
+  EXPECT_THROW(planner.params().setParam("range", "nan"), std::runtime_error);
+  try {
+    planner.setGoalBias(2.0);
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "PERRTstar: goal_bias must be in [0, 1] (got 2.000000)");
+  }
+}
+
+TEST(PERRTstarParams, BoundaryValuesAndTheAutomaticRangeStillWork) {
+  auto terrain = test::wallTerrain();
+  test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+  PERRTstar planner(scene.si, terrain, scene.obstacles);
+  auto& params = planner.params();
+  EXPECT_TRUE(params.setParams({{"goal_bias", "0"}, {"rewire_factor", "1"}, {"range", "0"}}));
+  EXPECT_DOUBLE_EQ(planner.getGoalBias(), 0.0);
+  EXPECT_DOUBLE_EQ(planner.getRewireFactor(), 1.0);
+  EXPECT_TRUE(params.setParam("goal_bias", "1"));
+  EXPECT_DOUBLE_EQ(planner.getGoalBias(), 1.0);
+  EXPECT_TRUE(params.setParam("goal_bias", "0.05"));
+  planner.setProblemDefinition(scene.pdef);
+  planner.setup();
+  EXPECT_GT(planner.getRange(), 0.0);  // 0 means automatic: setup() chose one from the space
+  EXPECT_EQ(solveIterations(planner, 6000), ompl::base::PlannerStatus::EXACT_SOLUTION);
 }
 
 }  // namespace

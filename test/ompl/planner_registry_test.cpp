@@ -78,6 +78,10 @@ TEST(PlannerRegistry, BadPluginPathsAreClearErrors) {
   EXPECT_NE(e.find("not a pe_rrtstar planner plugin"), std::string::npos) << e;
   e = errorOf([&] { registry.loadSearchPath({"/nonexistent/plugin-dir"}); });
   EXPECT_NE(e.find("/nonexistent/plugin-dir"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
+  // A regular file (the plugin itself) where a directory is expected.
+  e = errorOf([&] { registry.loadSearchPath({kPlugin}); });
+  EXPECT_NE(e.find("'" + kPlugin + "' is not a directory"), std::string::npos) << e;
   e = errorOf([&] { registry.loadLibrary(std::string(PE_RRTSTAR_SHARED_DATA_DIR) + "/isprs/SOURCE.md"); });
   if (std::filesystem::exists(std::string(PE_RRTSTAR_SHARED_DATA_DIR) + "/isprs/SOURCE.md")) {
     EXPECT_NE(e.find("not a loadable shared library"), std::string::npos) << e;

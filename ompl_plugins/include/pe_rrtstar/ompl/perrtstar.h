@@ -39,9 +39,11 @@ namespace pe_rrtstar::ompl_layer {
 /// cost-to-come with motionCost, which with d/(1−τ) is not a lower bound. Informed sampling
 /// stays (it bounds with 2D length, which is admissible).
 ///
-/// Parameters (by name, ParamSet): range [0, 10000] m (0: automatic), goal_bias [0, 1],
-/// rewire_factor [1, 2], use_k_nearest {0,1}, number_sampling_attempts [10, 100000],
-/// informed_sampling {0,1}, inflation_radius [0, 10] m. Setters are order-independent.
+/// Parameters (by name, ParamSet; the range is a suggestion, the setters below reject what
+/// lies outside their limits with an InputError naming planner, parameter and value):
+/// range [0, 10000] m (0: automatic), goal_bias [0, 1], rewire_factor [1, 2],
+/// use_k_nearest {0,1}, number_sampling_attempts [10, 100000], informed_sampling {0,1},
+/// inflation_radius [0, 10] m. Setters are order-independent.
 /// Progress properties: "best cost REAL", "iterations INTEGER", "obstacles INTEGER",
 /// "pruned nodes INTEGER". Reproducible under ompl::RNG::setSeed when the estimator is
 /// deterministic. clear() forgets the tree and the obstacles.
@@ -61,6 +63,18 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// Inflation radius r, metres, >= 0 (default 0.25). \throws InputError if negative.
   void setInflationRadius(double radius);
   double getInflationRadius() const { return inflation_radius_; }
+
+  // These hide RRTstar's unchecked setters (which take any value: a negative range silently
+  // means "automatic", a goal bias of 2 always samples the goal).
+  /// Steering range, metres: 0 (automatic, from the space's extent at setup()) or finite
+  /// and > 0. \throws InputError otherwise (negative, NaN, infinite).
+  void setRange(double distance);
+  /// Probability of sampling the goal, in [0, 1]. \throws InputError otherwise.
+  void setGoalBias(double bias);
+  /// Rewiring radius / k factor s (r = s·r*), finite and >= 1: below 1 RRT* loses its
+  /// asymptotic optimality (OMPL asks for s > 1; 1 is kept as the boundary OMPL suggests).
+  /// \throws InputError otherwise.
+  void setRewireFactor(double factor);
 
   std::size_t numObstacles() const { return obstacles_ ? obstacles_->size() : 0; }
   std::size_t numPrunedNodes() const { return pruned_nodes_.load(); }
