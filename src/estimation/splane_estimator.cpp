@@ -170,7 +170,7 @@ TerrainEstimate SPlaneEstimator::computePf(double x, double y) const {
   const double sparsity = std::clamp(1.0 - static_cast<double>(e.surf.points) / expected, 0.0, 1.0);
   const double tau = t.alpha_slope * e.slope / t.s_crit + t.alpha_uncertainty * e.uncertainty / t.eps_crit +
                      t.alpha_height * sparsity;
-  e.traversability = std::isfinite(tau) ? tau : 1.0;
+  e.traversability = t.limited(tau, e.slope);
   return e;
 }
 

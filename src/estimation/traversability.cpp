@@ -55,7 +55,13 @@ void TraversabilityModel::evaluate(TerrainEstimate& e) const {
   const double h = std::max(0.0, e.vegetation_height);
   const double tau = alpha_slope * e.slope / s_crit + alpha_uncertainty * e.uncertainty / eps_crit +
                      alpha_height * h / h_crit;
-  e.traversability = std::isfinite(tau) ? tau : 1.0;
+  e.traversability = limited(tau, e.slope);
+}
+
+double TraversabilityModel::limited(double tau, double slope) const {
+  if (!std::isfinite(tau)) return 1.0;
+  // A non-finite slope (no orientation) fails the comparison: it must not pass either.
+  return slope < s_crit ? tau : std::max(tau, 1.0);
 }
 
 }  // namespace pe_rrtstar

@@ -129,6 +129,47 @@ TEST_F(SPlaneEstimatorTest, UpdatingTheTrajectoryRefits) {
   EXPECT_LT(after, 0.1 * before) << "the robot has now been there";
 }
 
+// A bare plane z = tan(slope)·x and a drive along its contour (y) with the base 0.15 m
+// above it along the normal, as a robot standing on that slope.
+std::shared_ptr<const PointCloudMap> slopeMap(double slope) {
+  return std::make_shared<const PointCloudMap>(
+      PointCloudMap::fromPoints(test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, std::tan(slope), 0.0, 0.002)));
+}
+
+std::vector<Pose> contourDrive(double slope) {
+  const Eigen::Vector3d n = Eigen::Vector3d(-std::tan(slope), 0.0, 1.0).normalized();
+  const Eigen::Vector3d forward = Eigen::Vector3d::UnitY();
+  Eigen::Matrix3d r;
+  r << forward, n.cross(forward), n;
+  std::vector<Pose> poses;
+  for (double y = -1.5; y <= 1.5 + 1e-9; y += 0.05) {
+    Pose p;
+    p.t = y;
+    p.position = Eigen::Vector3d(0.0, y, 0.0) + kBase * n;
+    p.orientation = Eigen::Quaterniond(r);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+// s_crit (30°) is a limit in every mode that sees the slope: a bare, smooth, well-known 35°
+// plane is not traversable, a 20° one is (its τ is then the paper's weighted sum).
+TEST(SPlaneEstimatorSlope, SteeperThanSCritIsNotTraversable) {
+  const TraversabilityModel limits;
+  for (const EstimatorMode mode : {EstimatorMode::kPe, EstimatorMode::kPf, EstimatorMode::kPro}) {
+    for (const double deg : {20.0, 35.0}) {
+      const double slope = deg * M_PI / 180.0;
+      const SPlaneEstimator est(mode == EstimatorMode::kPro ? nullptr : slopeMap(slope), contourDrive(slope),
+                                parameters(mode));
+      const TerrainEstimate e = est.estimate(0.3, 0.2);
+      SCOPED_TRACE(std::string(estimatorModeName(mode)) + " " + std::to_string(deg) + " deg");
+      EXPECT_NEAR(e.slope, slope, 0.03);
+      EXPECT_EQ(e.traversable(), slope < limits.s_crit);
+      EXPECT_EQ(e.traversability >= 1.0, slope >= limits.s_crit);
+    }
+  }
+}
+
 TEST_F(SPlaneEstimatorTest, OutsideTheMapHasNoSurface) {
   const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
   EXPECT_FALSE(pe.estimate(50.0, 50.0).has_surface);

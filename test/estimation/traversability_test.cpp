@@ -34,6 +34,33 @@ TEST(Traversability, FormulaOfThePaper) {
   EXPECT_TRUE(e.traversable());
 }
 
+// s_crit is the steepest slope the robot climbs: at or above it τ is at least 1 whatever the
+// other terms (their weighted sum alone would stay at about α1 = 0.5 there); just below it
+// the paper's formula stands. A steep slope is not an obstacle: nothing to inflate.
+TEST(Traversability, SlopeAtOrAboveSCritIsNotTraversable) {
+  const TraversabilityModel m;
+  for (const double pitch : {m.s_crit + 1e-6, m.s_crit + 0.01, 0.9}) {  // acos rounds s_crit itself
+    TerrainEstimate e = withPlanes(0.0, {0.0, 0.0, pitch, 0.0, 0.0, 0.0});
+    m.evaluate(e);
+    EXPECT_GE(e.traversability, 1.0) << "pitch " << pitch;
+    EXPECT_FALSE(e.obstacle);
+    EXPECT_FALSE(e.traversable());
+  }
+  TerrainEstimate below = withPlanes(0.0, {0.0, 0.0, m.s_crit - 0.01, 0.0, 0.0, 0.0});
+  m.evaluate(below);
+  EXPECT_NEAR(below.traversability, m.alpha_slope * (m.s_crit - 0.01) / m.s_crit, 1e-12);
+  EXPECT_TRUE(below.traversable());
+}
+
+TEST(Traversability, LimitedKeepsLargerSumsAndRejectsNonFinite) {
+  const TraversabilityModel m;
+  EXPECT_DOUBLE_EQ(m.limited(0.4, 0.1), 0.4);
+  EXPECT_DOUBLE_EQ(m.limited(0.4, m.s_crit), 1.0);
+  EXPECT_DOUBLE_EQ(m.limited(1.3, m.s_crit + 0.2), 1.3);
+  EXPECT_DOUBLE_EQ(m.limited(NAN, 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(m.limited(0.4, NAN), 1.0);
+}
+
 TEST(Traversability, TallVegetationIsAnObstacle) {
   TraversabilityModel m;
   TerrainEstimate e = withPlanes(m.h_crit + 0.01, {0.0, 0, 0, 0, 0, 0});

@@ -8,10 +8,8 @@
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/metrics/metrics.h"
 #include "pe_rrtstar/ompl/path_cost.h"
-#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
-#include "pe_rrtstar/ompl/terrain_setup.h"
-#include "pe_rrtstar/ompl/traversability_objective.h"
+#include "pe_rrtstar/ompl/terrain_problem.h"
 #include "pe_rrtstar/scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -98,30 +96,21 @@ RunResult plan(const TestScene& s, const std::string& planner_name) {
   const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
   auto estimator =
       std::make_shared<pe_rrtstar::SPlaneEstimator>(uses_map ? s.map : nullptr, s.scene.trajectory, params);
-  auto space = pl::makePlanarStateSpace(s.scene.lower, s.scene.upper);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  pl::RobotBodyOptions body;
-  body.height = 0.4;  // RobotConfig's default
-  body.h_crit = params.traversability.h_crit;
-  auto obstacles = std::make_shared<pl::ObstacleSet>();
-  pl::installTerrainChecking(si, estimator, obstacles, body, uses_map ? s.map : nullptr, params.surf.radius);
-  si->setup();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(space), goal(space);
-  for (int i = 0; i < 2; ++i) {
-    start[i] = s.scene.start[i];
-    goal[i] = s.scene.goal[i];
-  }
-  pdef->addStartState(start);
-  auto goal_state = std::make_shared<ob::GoalState>(si);
-  goal_state->setState(goal);
-  goal_state->setThreshold(0.3);
-  pdef->setGoal(goal_state);
-  pdef->setOptimizationObjective(std::make_shared<pl::TraversabilityObjective>(si, estimator));
-  pl::PlannerContext ctx;
-  ctx.estimator = estimator;
-  ctx.obstacles = obstacles;
-  auto planner = pl::allocatePlanner(planner_name, si, ctx);
+  pl::TerrainProblemInputs inputs;
+  inputs.estimator = estimator;
+  inputs.map = uses_map ? s.map : nullptr;
+  inputs.lower = s.scene.lower;
+  inputs.upper = s.scene.upper;
+  inputs.body.height = 0.4;  // RobotConfig's default
+  inputs.body.h_crit = params.traversability.h_crit;
+  inputs.motion_resolution = params.surf.radius;
+  inputs.start = s.scene.start;
+  inputs.goal = s.scene.goal;
+  inputs.threshold = 0.3;
+  inputs.check_endpoint_terrain = false;  // a baseline's view may reject the goal: it then fails
+  const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
+  const ob::ProblemDefinitionPtr& pdef = problem.pdef;
+  auto planner = pl::allocatePlanner(planner_name, problem.si, problem.planner_context);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
@@ -160,14 +149,22 @@ class ScenePlanning : public ::testing::Test {
   }
 };
 
-// Every PE-RRT* run solves exactly within its iterations (about 1 s unloaded), its path never puts the robot's centre into
-// a trunk or rock and never crosses vegetation above h_crit. Two further safety criteria do
-// not hold in every run with the default settings (measured, see docs/benchmarks.md
-// "## Planner"): a clearance of at least the robot radius (0.3 m) to every obstacle, and a
-// true slope of at most s_crit everywhere; they are counted and printed, not asserted.
+// Every PE-RRT* run solves exactly within its iterations (about 1 s unloaded), its path never
+// puts the robot's centre into a trunk or rock and never crosses vegetation above h_crit.
+// Every waypoint is a state the checker accepted, so its estimated slope is below s_crit
+// (the slope limit); the true slope crossed stays within kSlopeMargin of s_crit: a guard
+// against losing the limit (without it the park's 44–47° mounds were crossed), with room
+// for a plane fitted over a 0.15 m disc against the pointwise truth (worst measured excess
+// 1.3° in about 100 runs, docs/benchmarks.md). A clearance of at least the robot radius
+// (0.3 m) does not hold in every run (measured): the planner's body is a 0.6 × 0.4 m box,
+// 0.2 m to its side, and a rock's rim lower than h_crit is passable to it like vegetation;
+// it is counted by the kind of obstacle and printed, not asserted.
+constexpr double kSlopeMargin = 5.0 * M_PI / 180.0;
+
 void expectSafePeRuns(const std::string& preset, const std::vector<std::uint64_t>& seeds) {
   const pe_rrtstar::TraversabilityModel limits;
-  int radius_violations = 0, slope_violations = 0;
+  int slope_violations = 0;
+  std::map<std::string, int> radius_violations;  // by the kind of the nearest obstacle
   for (const std::uint64_t seed : seeds) {
     SCOPED_TRACE(preset + " seed " + std::to_string(seed));
     const TestScene& s = sceneOf(preset, seed);
@@ -177,13 +174,22 @@ void expectSafePeRuns(const std::string& preset, const std::vector<std::uint64_t
     ASSERT_FALSE(r.path.empty());
     EXPECT_GT(r.metrics.min_clearance, 0.0) << "the path enters obstacle " << r.metrics.nearest_obstacle;
     EXPECT_LE(r.metrics.max_vegetation, limits.h_crit);
-    radius_violations += r.metrics.collision;
+    EXPECT_LE(r.metrics.max_slope, limits.s_crit + kSlopeMargin);
+    const pe_rrtstar::SPlaneEstimator pe(s.map, s.scene.trajectory, parametersOf(s, pe_rrtstar::EstimatorMode::kPe));
+    for (const Eigen::Vector2d& w : r.path) EXPECT_LT(pe.estimate(w.x(), w.y()).slope, limits.s_crit);
+    if (r.metrics.collision) ++radius_violations[s.truth->obstacles()[r.metrics.nearest_obstacle].kind];
     slope_violations += r.metrics.max_slope > limits.s_crit;
   }
-  std::cout << "  " << preset << ": " << radius_violations << "/" << seeds.size()
-            << " PE-RRT* paths closer than the robot radius to an obstacle, " << slope_violations << "/"
-            << seeds.size() << " steeper than s_crit somewhere\n";
-  ::testing::Test::RecordProperty(preset + "_radius_violations", std::to_string(radius_violations));
+  int radius_total = 0;
+  std::string by_kind;
+  for (const auto& [kind, n] : radius_violations) {
+    radius_total += n;
+    by_kind += " " + kind + " " + std::to_string(n);
+  }
+  std::cout << "  " << preset << ": " << radius_total << "/" << seeds.size()
+            << " PE-RRT* paths closer than the robot radius to an obstacle (nearest:" << by_kind << "), "
+            << slope_violations << "/" << seeds.size() << " steeper than s_crit somewhere\n";
+  ::testing::Test::RecordProperty(preset + "_radius_violations", std::to_string(radius_total));
   ::testing::Test::RecordProperty(preset + "_slope_violations", std::to_string(slope_violations));
 }
 
