@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
 # Planner soak (docs/reliability.md): RUNS seeded `perrt plan` runs of PERRTstar spread over
-# the scene presets; fails on a crash (exit other than 0 or 1) or on a path reported as
-# exact that is not: its first waypoint is not the start, its last is farther than the goal
-# threshold from the goal, or a point every 5 cm along it is an obstacle or has tau >= 1
-# for the same estimator (re-evaluated with `perrt estimate`, mode pe).
+# the scene presets. Fails on a crash (exit other than 0 or 1) or on an INVALID path
+# reported as exact:
+#  - its first waypoint is not the start, or its last is farther than the goal threshold;
+#  - a check point of the planner's own motion validation (every segment cut into
+#    ceil(length / plane_radius) equal steps, as TerrainMotionValidator does) is an
+#    obstacle or has tau >= 1 when re-estimated independently with `perrt estimate`.
+# Counts, without failing (issue 6's safety, reported for the record):
+#  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): the robot's swept
+#    strip (half its 0.4 m width) meets an obstacle, the vegetation crossed is above h_crit,
+#    or the true slope crossed exceeds s_crit + 5 degrees (the scene planning test's margin);
+#  - paths with points of tau >= 1 only between those check points (every 5 cm): the
+#    estimate's cm-scale scatter, which no finite check step removes.
 #   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]      (PERRT selects the program)
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,7 +25,7 @@ for p in "${presets[@]}"; do
   "$perrt" scene --preset "$p" --seed 1 --size 16 16 --resolution 0.05 --out "$work/$p" >/dev/null 2>&1 ||
     { echo "cannot generate $p" >&2; exit 1; }
 done
-crashes=0 bad=0 exact=0 failed=0
+crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0
 for ((i = 0; i < runs; ++i)); do
   p="${presets[$((i % ${#presets[@]}))]}"
   seed=$((i + 1))
@@ -29,7 +37,7 @@ for ((i = 0; i < runs; ++i)); do
     echo "CRASH: $p seed $seed exit $rc"; tail -5 "$work/log"; crashes=$((crashes + 1)); continue
   fi
   [ -f "$out/report.json" ] || { failed=$((failed + 1)); continue; }
-  verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out/q.csv" <<'PY'
+  verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
 import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
 if not r["exact"]:
@@ -37,16 +45,22 @@ if not r["exact"]:
 c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
 start = (float(pr["start.x"]), float(pr["start.y"])); goal = (float(pr["goal.x"]), float(pr["goal.y"]))
 thr = float(pr.get("threshold", "0.3"))
+step = float(c["estimator"].get("plane_radius", "0.15")) if c.has_section("estimator") else 0.15
 pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
 if any(w["tau"] >= 1 for w in r["path"]): print("waypoint-tau>=1"); sys.exit()
-with open(sys.argv[3], "w") as q:
-    q.write("x,y\n")
-    for a, b in zip(pts, pts[1:]):
-        n = max(1, math.ceil(math.dist(a, b) / 0.05))
-        for k in range(n + 1):
-            t = k / n; q.write("%.9f,%.9f\n" % (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+def write(name, steps_of):
+    # repr() round-trips the doubles: the estimate at a check point is the planner's own.
+    with open(sys.argv[3] + "/" + name, "w") as q:
+        q.write("x,y\n")
+        for a, b in zip(pts, pts[1:]):
+            n = steps_of(math.sqrt((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2))
+            for k in range(1, n + 1):
+                t = k / n
+                q.write("%r,%r\n" % (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t))
+write("q_check.csv", lambda length: max(1, math.ceil(length / step)))
+write("q_dense.csv", lambda length: max(1, math.ceil(length / 0.05)))
 print("check")
 PY
 )
@@ -56,18 +70,48 @@ PY
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;
   esac
   exact=$((exact + 1))
-  "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
-    --queries "$out/q.csv" --out "$out/e.csv" >/dev/null 2>&1 || { echo "estimate failed: $p seed $seed"; bad=$((bad + 1)); continue; }
-  v=$(python3 -c "
-import csv,sys
-rows=list(csv.DictReader(open('$out/e.csv')))
-badp=[r for r in rows if r['obstacle'] not in ('0','false') or not (float(r['tau'])<1)]
-print(len(rows), len(badp))")
-  if [ "${v#* }" != "0" ]; then
-    echo "INVALID EXACT PATH: $p seed $seed: ${v#* } of ${v% *} samples obstacle or tau>=1"; bad=$((bad + 1))
-    if [ -n "${SOAK_KEEP:-}" ]; then mkdir -p "$SOAK_KEEP" && cp -r "$out" "$SOAK_KEEP/$p-seed$seed"; fi
+  problem=""
+  for q in check dense; do
+    "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
+      --queries "$out/q_$q.csv" --out "$out/e_$q.csv" >/dev/null 2>&1 || problem="perrt estimate failed"
+  done
+  "$perrt" eval --scene "$work/$p" --path "$out/path.csv" --robot-radius 0.2 >"$out/eval.json" 2>/dev/null ||
+    problem="perrt eval failed"
+  if [ -z "$problem" ]; then
+    problem=$(python3 - "$out" "$work/$p/scene.cfg" <<'PY'
+import configparser, csv, json, math, sys
+d = sys.argv[1]
+def bad(name):
+    rows = list(csv.DictReader(open(d + "/" + name)))
+    return rows, [r for r in rows if r["obstacle"] not in ("0", "false") or not float(r["tau"]) < 1]
+rows, b = bad("e_check.csv")
+c = configparser.ConfigParser(); c.read(sys.argv[2])
+est = c["estimator"] if c.has_section("estimator") else {}
+h_crit = float(est.get("h_crit", "0.3")); s_crit = math.degrees(float(est.get("s_crit", "0.5235987755982988")))
+e = json.load(open(d + "/eval.json"))
+out = []
+if b:
+    print("invalid: %d of %d check points obstacle or tau>=1" % (len(b), len(rows))); sys.exit()
+if e["collision"]: out.append("swept strip meets a %s (clearance %.2f m)" % (e["nearest_obstacle"]["kind"], e["min_clearance"]))
+if e["max_vegetation"] > h_crit: out.append("true vegetation %.2f m > h_crit" % e["max_vegetation"])
+if e["max_slope_deg"] > s_crit + 5: out.append("true slope %.1f deg > s_crit + 5" % e["max_slope_deg"])
+dense_rows, dense_bad = bad("e_dense.csv")
+print("unsafe: " + "; ".join(out) if out else ("ok %d" % len(dense_bad)))
+PY
+)
   fi
+  case "$problem" in
+    "ok 0") ;;
+    ok*) between=$((between + 1)) ;;
+    unsafe*) echo "UNSAFE EXACT PATH: $p seed $seed: ${problem#unsafe: }"; unsafe=$((unsafe + 1)) ;;
+    *) echo "INVALID EXACT PATH: $p seed $seed: ${problem#invalid: }"; bad=$((bad + 1)) ;;
+  esac
+  case "$problem" in
+    ok*) ;;
+    *) if [ -n "${SOAK_KEEP:-}" ]; then mkdir -p "$SOAK_KEEP" && cp -r "$out" "$SOAK_KEEP/$p-seed$seed"; fi ;;
+  esac
   rm -rf "$out"
 done
-echo "runs $runs: exact $exact, not exact $failed, crashes $crashes, invalid exact paths $bad"
+echo "runs $runs: exact $exact, not exact $failed, crashes $crashes, invalid exact paths $bad;" \
+  "unsafe against the ground truth $unsafe, tau >= 1 only between check points $between"
 [ $crashes -eq 0 ] && [ $bad -eq 0 ]

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -144,6 +145,10 @@ std::string sceneConfig(const Scene& scene, const SceneWriteOptions& options) {
   kv("bounds.high.y", formatShortest(high.y()));
   c += "\n[estimator]\n";
   kv("base_height", formatShortest(scene.spec.drive.base_height));
+  // The map's point spacing, and the Surf-Plane's inlier band of one map cell (not below the
+  // default 2 cm, the LiDAR's range noise), as docs/parameters.md prescribes.
+  kv("map_resolution", formatShortest(scene.options.resolution));
+  kv("inlier_threshold", formatShortest(std::max(0.02, scene.options.resolution)));
   c += "\n[scene]\n";
   kv("preset", scene.spec.name);
   kv("seed", std::to_string(scene.seed));

@@ -161,6 +161,9 @@ TEST_F(sceneHillside, ConfigNamesEveryFileAndTheProblem) {
   EXPECT_EQ(cfg.at("problem.map"), "map.pcd");
   EXPECT_EQ(cfg.at("problem.threshold"), "0.3");
   EXPECT_EQ(cfg.at("estimator.base_height"), "0.15");
+  // The estimator is told the map's spacing and fits its planes with a one-cell inlier band.
+  EXPECT_EQ(std::stod(cfg.at("estimator.map_resolution")), std::stod(cfg.at("scene.resolution")));
+  EXPECT_EQ(std::stod(cfg.at("estimator.inlier_threshold")), std::max(0.02, std::stod(cfg.at("scene.resolution"))));
   EXPECT_EQ(cfg.at("scene.preset"), "hillside");
   EXPECT_EQ(cfg.at("scene.seed"), "3");
   EXPECT_EQ(std::stod(cfg.at("problem.bounds.low.x")), -10.0);

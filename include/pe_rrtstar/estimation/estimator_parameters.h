@@ -37,7 +37,7 @@ struct EstimatorParameters {
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing
   /// is its sparsity term.
   double map_resolution = 0.02;
-  std::size_t cache_capacity = 1u << 20;  ///< Estimates kept per estimator; 0 disables the cache.
+  std::size_t cache_capacity = 1u << 17;  ///< Estimates kept per estimator (about 0.4 KiB each); 0 disables the cache.
 
   /// Sets the parameter `name` from its text `value`.
   /// \throws InputError for an unknown name (listing the known ones) or a value that does
