@@ -84,7 +84,7 @@ bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& pl
   const Eigen::Vector3d mean = sum / static_cast<double>(count);
   const Eigen::Matrix3d cov = second / static_cast<double>(count) - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+  const Eigen::Vector3d& ev = eig.eigenvalues();  // ascending
   if (!(ev(1) > 1e-12 * std::max(ev(2), 1e-300))) return false;  // colinear inliers
   Eigen::Vector3d n = eig.eigenvectors().col(0);
   if (n.z() < 0.0) n = -n;
