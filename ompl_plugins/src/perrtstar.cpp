@@ -71,6 +71,8 @@ PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<
   // Re-declared so that setting them by name goes through the checking setters.
   declareParam<double>("range", this, &PERRTstar::setRange, &PERRTstar::getRange, "0.:1.:10000.");
   declareParam<double>("goal_bias", this, &PERRTstar::setGoalBias, &PERRTstar::getGoalBias, "0.:.05:1.");
+  declareParam<unsigned int>("number_sampling_attempts", this, &PERRTstar::setNumSamplingAttempts,
+                             &PERRTstar::getNumSamplingAttempts, "10:10:100000");
   declareParam<double>("rewire_factor", this, &PERRTstar::setRewireFactor, &PERRTstar::getRewireFactor,
                        "1.0:0.01:2.0");
   addPlannerProgressProperty("obstacles INTEGER", [this] { return std::to_string(numObstacles()); });
@@ -95,6 +97,14 @@ void PERRTstar::setGoalBias(double bias) {
   if (!(bias >= 0.0 && bias <= 1.0))
     throw InputError(getName() + ": goal_bias must be in [0, 1] (got " + std::to_string(bias) + ")");
   ompl::geometric::InformedRRTstar::setGoalBias(bias);
+}
+
+void PERRTstar::setNumSamplingAttempts(unsigned int attempts) {
+  constexpr unsigned int kMaxAttempts = 1000000;
+  if (attempts < 1 || attempts > kMaxAttempts)
+    throw InputError(getName() + ": number_sampling_attempts must be in [1, " + std::to_string(kMaxAttempts) +
+                     "] (got " + std::to_string(attempts) + ")");
+  ompl::geometric::InformedRRTstar::setNumSamplingAttempts(attempts);
 }
 
 void PERRTstar::setRewireFactor(double factor) {

@@ -335,7 +335,8 @@ TEST(PERRTstarParams, OutOfRangeValuesAreClearErrors) {
   // (OMPL's ParamSet cannot parse "nan" or "inf": it throws a std::runtime_error itself.)
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"goal_bias", "2"},        {"goal_bias", "-0.1"}, {"rewire_factor", "-1"}, {"rewire_factor", "0.5"},
-      {"rewire_factor", "0"},    {"range", "-3"},       {"range", "-0.001"},     {"inflation_radius", "-1"}};
+      {"rewire_factor", "0"},    {"range", "-3"},       {"range", "-0.001"},     {"inflation_radius", "-1"},
+      {"number_sampling_attempts", "0"}, {"number_sampling_attempts", "1000001"}};
   for (const char* name : {"PERRTstar", "PFRRTstar", "ProRRTstar"}) {
     const auto planner = ompl_layer::allocatePlanner(name, scene.si, ctx);
     auto& params = planner->params();
@@ -380,6 +381,11 @@ TEST(PERRTstarParams, BoundaryValuesAndTheAutomaticRangeStillWork) {
   EXPECT_TRUE(params.setParam("goal_bias", "1"));
   EXPECT_DOUBLE_EQ(planner.getGoalBias(), 1.0);
   EXPECT_TRUE(params.setParam("goal_bias", "0.05"));
+  EXPECT_TRUE(params.setParam("number_sampling_attempts", "1"));
+  EXPECT_EQ(planner.getNumSamplingAttempts(), 1u);
+  EXPECT_TRUE(params.setParam("number_sampling_attempts", "1000000"));
+  EXPECT_EQ(planner.getNumSamplingAttempts(), 1000000u);
+  EXPECT_TRUE(params.setParam("number_sampling_attempts", "100"));
   planner.setProblemDefinition(scene.pdef);
   planner.setup();
   EXPECT_GT(planner.getRange(), 0.0);  // 0 means automatic: setup() chose one from the space

@@ -75,6 +75,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// asymptotic optimality (OMPL asks for s > 1; 1 is kept as the boundary OMPL suggests).
   /// \throws InputError otherwise.
   void setRewireFactor(double factor);
+  /// Tries of the informed sampler per sample, in [1, 1 000 000]: 0 never samples, and the
+  /// sampler does not look at the termination condition while it tries (an unsigned "-1"
+  /// is 4 294 967 295 tries). \throws InputError otherwise.
+  void setNumSamplingAttempts(unsigned int attempts);
 
   std::size_t numObstacles() const { return obstacles_ ? obstacles_->size() : 0; }
   std::size_t numPrunedNodes() const { return pruned_nodes_.load(); }
