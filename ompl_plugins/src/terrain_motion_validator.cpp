@@ -35,6 +35,31 @@ bool allValidCoarseToFine(unsigned int steps, const Valid& valid) {
 
 }  // namespace
 
+// Check point i of s1→s2 (at i/steps, i = 1..steps), interpolated into one scratch state
+// that the object owns.
+class TerrainMotionValidator::CheckPoints {
+ public:
+  CheckPoints(const ompl::base::SpaceInformation& si, const ompl::base::State* s1, const ompl::base::State* s2,
+              unsigned int steps)
+      : si_(si), s1_(s1), s2_(s2), steps_(steps), probe_(si.allocState()) {}
+  ~CheckPoints() { si_.freeState(probe_); }
+  CheckPoints(const CheckPoints&) = delete;
+  CheckPoints& operator=(const CheckPoints&) = delete;
+
+  unsigned int steps() const { return steps_; }
+  const ompl::base::State* at(unsigned int i) const {
+    si_.getStateSpace()->interpolate(s1_, s2_, static_cast<double>(i) / steps_, probe_);
+    return probe_;
+  }
+
+ private:
+  const ompl::base::SpaceInformation& si_;
+  const ompl::base::State* s1_;
+  const ompl::base::State* s2_;
+  unsigned int steps_;
+  ompl::base::State* probe_;  // owned: freed by the destructor
+};
+
 TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
                                                std::shared_ptr<const TerrainValidityChecker> checker,
                                                double resolution)
@@ -56,22 +81,13 @@ unsigned int TerrainMotionValidator::stepsOf(const ompl::base::State* s1, const 
 unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2,
                                                       unsigned int& steps) const {
   steps = stepsOf(s1, s2);
-  const double yaw = heading(s1, s2);
-  const ompl::base::StateSpace& space = *si_->getStateSpace();
-  ompl::base::State* probe = si_->allocState();
-  unsigned int quick_bad = 0;
-  for (unsigned int i = 1; i <= steps && quick_bad == 0; ++i) {
-    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
-    if (!checker_->passesQuickChecks(probe)) quick_bad = i;
-  }
+  const CheckPoints points(*si_, s1, s2, steps);
+  const unsigned int quick_bad = firstQuickFailure(points);
   const unsigned int last = quick_bad == 0 ? steps : quick_bad - 1;
-  unsigned int bad = 0;
-  for (unsigned int i = 1; i <= last && bad == 0; ++i) {
-    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
-    if (!checker_->isValid(probe, yaw)) bad = i;
-  }
-  si_->freeState(probe);
-  return bad != 0 ? bad : quick_bad;
+  const double yaw = heading(s1, s2);
+  for (unsigned int i = 1; i <= last; ++i)
+    if (!checker_->isValid(points.at(i), yaw)) return i;
+  return quick_bad;
 }
 
 // The same check points as firstInvalidStep, but only the verdict is wanted: the quick
@@ -80,18 +96,16 @@ unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s
 // planner's edge checks fail, and a failing edge now usually fails on an early point.
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   const unsigned int steps = stepsOf(s1, s2);
-  const ompl::base::StateSpace& space = *si_->getStateSpace();
-  ompl::base::State* probe = si_->allocState();
-  const auto at = [&](unsigned int i) {
-    space.interpolate(s1, s2, static_cast<double>(i) / steps, probe);
-    return probe;
-  };
-  bool valid = true;
-  for (unsigned int i = 1; i <= steps && valid; ++i) valid = checker_->passesQuickChecks(at(i));
+  const CheckPoints points(*si_, s1, s2, steps);
+  if (firstQuickFailure(points) != 0) return false;
   const double yaw = heading(s1, s2);
-  valid = valid && allValidCoarseToFine(steps, [&](unsigned int i) { return checker_->isValid(at(i), yaw); });
-  si_->freeState(probe);
-  return valid;
+  return allValidCoarseToFine(steps, [&](unsigned int i) { return checker_->isValid(points.at(i), yaw); });
+}
+
+unsigned int TerrainMotionValidator::firstQuickFailure(const CheckPoints& points) const {
+  for (unsigned int i = 1; i <= points.steps(); ++i)
+    if (!checker_->passesQuickChecks(points.at(i))) return i;
+  return 0;
 }
 
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,

@@ -35,6 +35,9 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
  private:
   /// Number of check points of s1→s2: ceil(length / resolution), at least 1.
   unsigned int stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  class CheckPoints;
+  /// Index of the first check point failing the estimate-free checks, or 0 if none.
+  unsigned int firstQuickFailure(const CheckPoints& points) const;
   /// Index of the first invalid check point in 1..n (n = number of steps), or 0 if none.
   unsigned int firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int& steps) const;
 
