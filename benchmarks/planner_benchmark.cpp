@@ -120,17 +120,7 @@ struct Problem {
 Problem makeProblem(const SceneInputs& in, const std::string& planner_name) {
   Problem p;
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
-  pl::TerrainProblemInputs inputs;
-  inputs.estimator = p.estimator;
-  inputs.map = in.map;
-  inputs.lower = in.scene.lower;
-  inputs.upper = in.scene.upper;
-  inputs.body.height = 0.4;  // RobotConfig's default
-  inputs.body.h_crit = in.params.traversability.h_crit;
-  inputs.motion_resolution = in.params.surf.radius;
-  inputs.start = in.scene.start;
-  inputs.goal = in.scene.goal;
-  inputs.threshold = 0.3;  // [problem] threshold's default
+  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(in.scene, p.estimator, in.map, in.params);
   inputs.check_endpoint_terrain = false;  // PrevMap's view may reject an endpoint: a failed run
   const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
   p.si = problem.si;

@@ -102,16 +102,8 @@ pl::TerrainProblem buildProblem(const pe_rrtstar::Scene& scene, const Options& o
   pe_rrtstar::EstimatorParameters params;
   params.base_height = scene.spec.drive.base_height;  // what the scene's scene.cfg sets
   params.cache_capacity = o.cache_capacity;
-  pl::TerrainProblemInputs in;
-  in.estimator = std::make_shared<const pe_rrtstar::SPlaneEstimator>(map, scene.trajectory, params);
-  in.map = map;
-  in.lower = scene.lower;
-  in.upper = scene.upper;
-  in.body.height = 0.4;  // RobotConfig's default
-  in.body.h_crit = params.traversability.h_crit;
-  in.motion_resolution = params.surf.radius;
-  in.start = scene.start;
-  in.goal = scene.goal;
+  pl::TerrainProblemInputs in = pl::sceneProblemInputs(
+      scene, std::make_shared<const pe_rrtstar::SPlaneEstimator>(map, scene.trajectory, params), map, params);
   in.origin = "planner_cycles";
   return pl::makeTerrainProblem(in);
 }

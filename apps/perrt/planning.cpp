@@ -33,8 +33,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> planningBounds(const pe_rrtstar::Pla
   } else {
     throw InputError(c.file.source() + ": [problem] bounds are required without a map (pro mode)");
   }
-  if (!(lo.array() < hi.array()).all()) throw InputError(c.file.source() + ": the planning bounds are empty");
-  return {lo, hi};
+  return {lo, hi};  // makeTerrainProblem rejects a box without area, naming the file
 }
 
 void setPlannerParameters(ompl::base::Planner& planner, const std::vector<pe_rrtstar::IniEntry>& entries) {

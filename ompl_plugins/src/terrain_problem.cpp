@@ -1,14 +1,19 @@
 #include "pe_rrtstar/ompl/terrain_problem.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/text_io.h"
+#include "pe_rrtstar/config/plan_config.h"
+#include "pe_rrtstar/estimation/estimator_parameters.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
+#include "pe_rrtstar/scene/scene.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
@@ -20,13 +25,6 @@ std::string point(const Eigen::Vector2d& p) {
   return os.str();
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 // The checks that need no space: each names the input and its value.
 void validateInputs(const TerrainProblemInputs& in) {
   if (!in.estimator) throw InputError(in.origin + ": no terrain estimator (null)");
@@ -34,7 +32,8 @@ void validateInputs(const TerrainProblemInputs& in) {
     throw InputError(in.origin + ": the planning bounds " + point(in.lower) + " – " + point(in.upper) +
                      " have no area");
   if (!std::isfinite(in.threshold) || !(in.threshold > 0.0))
-    throw InputError(in.origin + ": the goal threshold must be finite and > 0 m (got " + number(in.threshold) + ")");
+    throw InputError(in.origin + ": the goal threshold must be finite and > 0 m (got " + formatShortest(in.threshold) +
+                     ")");
 }
 
 // Start and goal must lie in the bounds and be traversable there: a clear error beats a
@@ -88,6 +87,26 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   p.planner_context.prev_map.body = in.body;
   p.planner_context.prev_map.motion_resolution = in.motion_resolution;
   return p;
+}
+
+TerrainProblemInputs sceneProblemInputs(const Scene& scene, std::shared_ptr<const TerrainEstimator> estimator,
+                                        std::shared_ptr<const PointCloudMap> map,
+                                        const EstimatorParameters& parameters) {
+  const RobotConfig robot;
+  TerrainProblemInputs in;
+  in.estimator = std::move(estimator);
+  in.map = std::move(map);
+  in.lower = scene.lower;
+  in.upper = scene.upper;
+  in.body.length = robot.length;
+  in.body.width = robot.width;
+  in.body.height = robot.height;
+  in.body.h_crit = parameters.traversability.h_crit;
+  in.motion_resolution = parameters.surf.radius;
+  in.start = scene.start;
+  in.goal = scene.goal;
+  in.threshold = ProblemConfig{}.threshold;
+  return in;
 }
 
 }  // namespace pe_rrtstar::ompl_layer

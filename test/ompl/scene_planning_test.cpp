@@ -96,17 +96,7 @@ RunResult plan(const TestScene& s, const std::string& planner_name) {
   const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
   auto estimator =
       std::make_shared<pe_rrtstar::SPlaneEstimator>(uses_map ? s.map : nullptr, s.scene.trajectory, params);
-  pl::TerrainProblemInputs inputs;
-  inputs.estimator = estimator;
-  inputs.map = uses_map ? s.map : nullptr;
-  inputs.lower = s.scene.lower;
-  inputs.upper = s.scene.upper;
-  inputs.body.height = 0.4;  // RobotConfig's default
-  inputs.body.h_crit = params.traversability.h_crit;
-  inputs.motion_resolution = params.surf.radius;
-  inputs.start = s.scene.start;
-  inputs.goal = s.scene.goal;
-  inputs.threshold = 0.3;
+  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(s.scene, estimator, uses_map ? s.map : nullptr, params);
   inputs.check_endpoint_terrain = false;  // a baseline's view may reject the goal: it then fails
   const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
   const ob::ProblemDefinitionPtr& pdef = problem.pdef;

@@ -16,6 +16,11 @@
 #include <memory>
 #include <string>
 
+namespace pe_rrtstar {
+struct Scene;
+struct EstimatorParameters;
+}  // namespace pe_rrtstar
+
 namespace pe_rrtstar::ompl_layer {
 
 /// What makeTerrainProblem() needs (lengths in metres, input frame).
@@ -57,5 +62,13 @@ struct TerrainProblem {
 ///         (a planner would silently find nothing); installTerrainChecking's errors for
 ///         invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
+
+/// The inputs `perrt plan` uses on a generated scene's scene.cfg: the scene's box, start and
+/// goal, [problem]'s default goal threshold, [robot]'s default body (RobotConfig) with the
+/// estimator's h_crit, and the plane radius as the edge check step. `map` may be null
+/// (pro mode: no body check).
+TerrainProblemInputs sceneProblemInputs(const Scene& scene, std::shared_ptr<const TerrainEstimator> estimator,
+                                        std::shared_ptr<const PointCloudMap> map,
+                                        const EstimatorParameters& parameters);
 
 }  // namespace pe_rrtstar::ompl_layer
