@@ -323,18 +323,32 @@ double logRatioStart(const GpFitOptions& o, double ratio) {
   return std::log(std::clamp(ratio, o.min_noise_ratio, o.max_noise_ratio));
 }
 
-GpFitResult fitProfiled(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs, const Data& data,
-                        const Eigen::MatrixXd& reg, const GpFitOptions& o, const GpHyperparameters* warm) {
-  gp_detail::Workspace ws;
+// The kernel parameters [ln l, ln(sn2/sf2)] on the profiled likelihood (Ω in closed
+// form): the whole fit of fitProfiled, and fitJoint's screening of kernel starts.
+Problem profiledKernelProblem(const Data& data, const Eigen::MatrixXd& reg, const GpFitOptions& o,
+                              gp_detail::Workspace& ws) {
   Problem p;
-  p.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+  p.objective = [&data, &reg, &ws](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     return gp_detail::mvgprProfiledNll(data.d2, data.y, reg, x, g, nullptr, ws);
   };
   p.lower = Eigen::Vector2d(data.log_l_lo, std::log(o.min_noise_ratio));
   p.upper = Eigen::Vector2d(data.log_l_hi, std::log(o.max_noise_ratio));
-  p.scale = 1.0 / static_cast<double>(data.y.size());
+  return p;
+}
+
+// The first kernel start: the warm fit's, else ln l at the bounds' geometric mean and a noise
+// ratio of 1%.
+Eigen::VectorXd kernelStart(const Data& data, const GpFitOptions& o, const GpHyperparameters* warm) {
   const double ratio = warm != nullptr ? warm->noise_variance / warm->signal_variance : 1e-2;
-  const Eigen::VectorXd start = Eigen::Vector2d(logLengthStart(data, warm), logRatioStart(o, ratio));
+  return Eigen::Vector2d(logLengthStart(data, warm), logRatioStart(o, ratio));
+}
+
+GpFitResult fitProfiled(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs, const Data& data,
+                        const Eigen::MatrixXd& reg, const GpFitOptions& o, const GpHyperparameters* warm) {
+  gp_detail::Workspace ws;
+  Problem p = profiledKernelProblem(data, reg, o, ws);
+  p.scale = 1.0 / static_cast<double>(data.y.size());
+  const Eigen::VectorXd start = kernelStart(data, o, warm);
   configureSteps(p, warm != nullptr, o);
   const Optimum best = minimise(
       p, warm != nullptr ? std::vector<Eigen::VectorXd>{start} : coldStarts(start, p, startBox(p, data), o),
@@ -355,14 +369,8 @@ GpFitResult fitJoint(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outpu
   const Eigen::Index d = data.y.cols(), np = phiParameterCount(d);
   // Kernel start as in the profiled fit (screened cheaply on the profiled likelihood).
   gp_detail::Workspace ws;
-  Problem kernel;
-  kernel.objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
-    return gp_detail::mvgprProfiledNll(data.d2, data.y, reg, x, g, nullptr, ws);
-  };
-  kernel.lower = Eigen::Vector2d(data.log_l_lo, std::log(o.min_noise_ratio));
-  kernel.upper = Eigen::Vector2d(data.log_l_hi, std::log(o.max_noise_ratio));
-  const double ratio = warm != nullptr ? warm->noise_variance / warm->signal_variance : 1e-2;
-  Eigen::VectorXd kstart = Eigen::Vector2d(logLengthStart(data, warm), logRatioStart(o, ratio));
+  const Problem kernel = profiledKernelProblem(data, reg, o, ws);
+  Eigen::VectorXd kstart = kernelStart(data, o, warm);
   int evaluations = 0;
   if (warm == nullptr) {
     const std::vector<Eigen::VectorXd> starts = coldStarts(kstart, kernel, startBox(kernel, data), o);
