@@ -78,7 +78,9 @@ int main() {
 
   // 5. Solve. SimpleSetup::solve does not simplify. Do not call ss.simplifySolution(): its
   //    simplifier has no objective and shortens geometric length, not d/(1-tau). To simplify,
-  //    give a PathSimplifier the objective and keep the result only if it is cheaper.
+  //    give a PathSimplifier the objective and keep the result only if it is cheaper and
+  //    valid: the shortcuts start and end at points picked anywhere along the path's edges,
+  //    which were checked only at their check points, so such a point can be invalid.
   //    Each further solve() call continues from the tree already grown.
   ob::PlannerStatus status = ss.solve(1.0);
   for (int attempt = 1; attempt < 10 && status != ob::PlannerStatus::EXACT_SOLUTION; ++attempt) status = ss.solve(1.0);
@@ -94,7 +96,7 @@ int main() {
   og::PathSimplifier simplifier(ss.getSpaceInformation(), ss.getGoal(), objective);
   og::PathGeometric shortcut(path);
   simplifier.shortcutPath(shortcut);
-  if (objective->isCostBetterThan(shortcut.cost(objective), path.cost(objective))) path = shortcut;
+  if (objective->isCostBetterThan(shortcut.cost(objective), path.cost(objective)) && shortcut.check()) path = shortcut;
   std::cout << "after cost-aware shortcutting: " << path.getStateCount() << " states, cost "
             << path.cost(objective).value() << "\n";
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
