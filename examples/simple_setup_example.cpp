@@ -93,13 +93,16 @@ int main() {
   std::cout << "PE-RRT*: " << path.getStateCount() << " states, length " << path.length() << " m, cost "
             << path.cost(objective).value() << ", obstacles found " << obstacles->size() << "\n";
 
+  if (!path.check()) {  // every state and edge valid, with the obstacles found while planning
+    std::cerr << "the planner's path fails check()\n";
+    return 1;
+  }
+
   og::PathSimplifier simplifier(ss.getSpaceInformation(), ss.getGoal(), objective);
   og::PathGeometric shortcut(path);
   simplifier.shortcutPath(shortcut);
   if (objective->isCostBetterThan(shortcut.cost(objective), path.cost(objective)) && shortcut.check()) path = shortcut;
   std::cout << "after cost-aware shortcutting: " << path.getStateCount() << " states, cost "
             << path.cost(objective).value() << "\n";
-  for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    if (!ss.getSpaceInformation()->isValid(path.getState(i))) return 1;
-  return 0;
+  return path.check() ? 0 : 1;
 }

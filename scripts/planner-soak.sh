@@ -3,6 +3,8 @@
 # the scene presets. Fails on a crash (exit other than 0 or 1) or on an INVALID path
 # reported as exact:
 #  - its first waypoint is not the start, or its last is farther than the goal threshold;
+#  - it fails the space's PathGeometric::check() with the obstacles the planner found
+#    (report.json's path_valid);
 #  - a check point of the planner's own motion validation (every segment cut into
 #    ceil(length / plane_radius) equal steps, as TerrainMotionValidator does) is an
 #    obstacle or has tau >= 1 when re-estimated independently with `perrt estimate`.
@@ -42,6 +44,8 @@ import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
 if not r["exact"]:
     print("not-exact"); sys.exit()
+if not r["path_valid"]:
+    print("invalid: fails the space's check() with the obstacles the planner found"); sys.exit()
 c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
 start = (float(pr["start.x"]), float(pr["start.y"])); goal = (float(pr["goal.x"]), float(pr["goal.y"]))
 thr = float(pr.get("threshold", "0.3"))

@@ -97,6 +97,13 @@ std::vector<Eigen::Vector2d> solutionWaypoints(const PlanningProblem& p) {
   return pe_rrtstar::ompl_layer::waypoints(*path->as<ompl::geometric::PathGeometric>());
 }
 
+/// The solution passes the space's own PathGeometric::check(), with every obstacle the
+/// planner found (false when there is no solution).
+bool solutionPassesCheck(const PlanningProblem& p) {
+  const auto path = p.pdef->getSolutionPath();
+  return path && path->check();
+}
+
 double length3d(const std::vector<pe_rrtstar::TerrainEstimate>& e) {
   double total = 0.0;
   for (std::size_t i = 1; i < e.size(); ++i)
@@ -193,6 +200,7 @@ int runPlan(const std::vector<std::string>& args) {
   report["planner"] = config.planner.name;
   report["solved"] = solved;
   report["exact"] = exact;
+  report["path_valid"] = solutionPassesCheck(problem);
   report["path_length"] = length3d(path);
   report["path_cost"] = std::isfinite(cost) ? nlohmann::json(cost) : nlohmann::json(nullptr);
   report["planning_time_s"] = stats.planning_time_s;
@@ -235,6 +243,9 @@ int runPlan(const std::vector<std::string>& args) {
             << " | " << stats.time_to_first_solution_s << " | " << data.numVertices() << " | "
             << problem.obstacles->size() << " |\n\nwrote path.csv, report.json, map.png"
             << (path.empty() ? "" : ", path.ply") << " to " << fs::absolute(out).lexically_normal().string() << "\n";
+  if (exact && !report["path_valid"].get<bool>())
+    std::cerr << "perrt plan: warning: the exact path fails the space's check() against the " << problem.obstacles->size()
+              << " obstacles found\n";
   if (!exact) {
     std::cerr << "perrt plan: no exact path to the goal within " << config.planner.time_limit << " s\n";
     return kInputError;

@@ -28,6 +28,14 @@ void setXY(ompl::base::State* state, const Eigen::Vector2d& p) {
   s->values[1] = p.y();
 }
 
+/// 2D distance in metres from point c to the segment a-b.
+double segmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).norm();
+}
+
 }  // namespace
 
 /// Per-solve scratch: a probe motion for nearest-neighbour queries and reusable buffers.
@@ -340,15 +348,29 @@ void PERRTstar::removeFromNearestNeighbors(const std::vector<Motion*>& dead) {
   nn_->add(live);
 }
 
-std::size_t PERRTstar::purnBranch(const Eigen::Vector2d& centre) {
-  if (!nn_ || nn_->size() == 0) return 0;
+std::vector<PERRTstar::Motion*> PERRTstar::motionsThroughInflation(const Eigen::Vector2d& centre) const {
+  // An edge is at most `range` long (steering and rewiring keep to it), so a motion whose
+  // incoming edge passes within r of the centre lies within r + range of it.
   MotionPtr probe = makeMotion();
   setXY(probe->state, centre);
   std::vector<Motion*> near;
-  nn_->nearestR(probe.get(), inflation_radius_, near);
-  std::vector<Motion*> roots;
-  for (Motion* m : near)
-    if (!isStartMotion(m) && (xy(m->state) - centre).norm() <= inflation_radius_) roots.push_back(m);
+  nn_->nearestR(probe.get(), inflation_radius_ + maxDistance_ * (1.0 + 1e-6), near);
+  std::vector<Motion*> hit;
+  for (Motion* m : near) {
+    if (isStartMotion(m) || m->parent == nullptr) continue;
+    const Eigen::Vector2d from = xy(m->parent->state);
+    const Eigen::Vector2d to = xy(m->state);
+    // No pruning moves a start out of the disc, so its edges are judged by their end only.
+    const bool from_inside_start = isStartMotion(m->parent) && (from - centre).norm() <= inflation_radius_;
+    const double distance = from_inside_start ? (to - centre).norm() : segmentDistance(from, to, centre);
+    if (distance <= inflation_radius_) hit.push_back(m);
+  }
+  return hit;
+}
+
+std::size_t PERRTstar::purnBranch(const Eigen::Vector2d& centre) {
+  if (!nn_ || nn_->size() == 0) return 0;
+  const std::vector<Motion*> roots = motionsThroughInflation(centre);
   if (roots.empty()) return 0;
   const std::vector<Motion*> dead = collectSubtrees(roots);
   const std::unordered_set<const Motion*> dead_set(dead.begin(), dead.end());

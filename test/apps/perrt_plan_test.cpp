@@ -40,6 +40,8 @@ TEST_F(PerrtPlan, WritesPathReportPictureAndPly) {
   const auto report = nlohmann::json::parse(in);
   EXPECT_TRUE(report["solved"].get<bool>());
   EXPECT_TRUE(report["exact"].get<bool>());
+  EXPECT_TRUE(report["path_valid"].get<bool>());  // the space's check(), with the obstacles found
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   for (const char* key : {"path_length", "path_cost", "planning_time_s", "time_to_first_solution_s", "iterations",
                           "tree_size", "obstacles_found", "pruned_nodes"})
     EXPECT_TRUE(report.contains(key)) << key;

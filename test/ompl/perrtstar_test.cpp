@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -161,6 +162,24 @@ TEST_F(PurnBranch, NeverDeletesTheStartAndResetsTheBestCost) {
   EXPECT_EQ(planner->violation(), "");
 }
 
+TEST_F(PurnBranch, RemovesAMotionWhoseEdgeCrossesTheDisc) {
+  // Both ends of a->b lie 0.51 m from the obstacle, but the edge passes 0.1 m from it.
+  auto* start = planner->addStart(1.0, 1.0);
+  auto* a = planner->addChild(start, 2.0, 1.0);
+  auto* b = planner->addChild(a, 3.0, 1.0);
+  planner->addChild(b, 3.0, 2.0);
+  auto* c = planner->addChild(a, 2.0, 1.7);  // its edge passes 0.5 m from the obstacle: stays
+  ASSERT_EQ(planner->violation(), "");
+  EXPECT_EQ(planner->purn(2.5, 1.1), 2u);  // b and its child
+  EXPECT_EQ(planner->violation(), "");
+  ASSERT_EQ(a->children.size(), 1u);
+  EXPECT_EQ(a->children.front(), c);
+  // The edge start->a passes the disc's rim at exactly r: removed too (the check is <= r).
+  EXPECT_EQ(planner->purn(1.5, 1.25), 2u);  // a and c
+  EXPECT_EQ(planner->live().size(), 1u);
+  EXPECT_EQ(planner->violation(), "");
+}
+
 TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
   // A lattice gives GNAT many equal distances, where remove() can fail; every live motion
   // must still be found afterwards.
@@ -231,6 +250,22 @@ TEST_F(PERRTstarScene, SolvesTheWallAndKeepsTheInflationRadius) {
   const double recomputed = ompl_layer::recomputePathCost(*terrain, path);
   EXPECT_NEAR(planner->bestCost().value(), recomputed, 1e-9 * recomputed);
   EXPECT_GE(recomputed, (Eigen::Vector2d(9.0, 1.0) - Eigen::Vector2d(1.0, 1.0)).norm() - 0.3);
+}
+
+// Edges checked before an obstacle was found may cross its inflation disc later; PurnBranch
+// must remove them, so every exact path passes the space's own check() afterwards.
+TEST_F(PERRTstarScene, EveryExactPathPassesTheSpacesCheck) {
+  int exact = 0;
+  for (const std::uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {
+    ompl::RNG::setSeed(seed);
+    test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+    auto planner = makePlanner(scene);
+    if (solveIterations(*planner, 3000) != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
+    ++exact;
+    auto* path = scene.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    EXPECT_TRUE(path->check()) << "seed " << seed << ", " << planner->numObstacles() << " obstacles";
+  }
+  EXPECT_GE(exact, 6);
 }
 
 TEST_F(PERRTstarScene, SameSeedSamePath) {

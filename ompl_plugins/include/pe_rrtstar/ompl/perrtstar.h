@@ -25,10 +25,10 @@ namespace pe_rrtstar::ompl_layer {
 /// Each iteration samples (goal-biased; in the informed ellipse of the best cost once a
 /// solution exists), steers at most `range` metres from the nearest node, and estimates the
 /// new 2D node with the planner's TerrainEstimator. An obstacle estimate triggers PurnBranch
-/// (every non-start node within `inflation_radius` metres (2D) is removed with its whole
-/// subtree) and joins the ObstacleSet; otherwise the node is rejected if it lies within
-/// `inflation_radius` of a known obstacle (InflationCheck), has τ >= 1 or fails the space's
-/// validity checker (body check). A surviving node gets the cheapest parent among its
+/// (every non-start node within `inflation_radius` metres (2D), or whose incoming edge
+/// passes that close, is removed with its whole subtree) and joins the ObstacleSet;
+/// otherwise the node is rejected if it lies within `inflation_radius` of a known obstacle
+/// (InflationCheck), has τ >= 1 or fails the space's validity checker (body check). A surviving node gets the cheapest parent among its
 /// neighbours (cost parent→new with τ(new)), and rewires them (cost new→neighbour with
 /// τ(neighbour)); nodes in the goal region become goal motions. Edges are checked with the
 /// space's motion validator.
@@ -95,7 +95,9 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   MotionPtr makeMotion() const;
 
   /// PurnBranch around the 2D point `centre`: removes every non-start motion within
-  /// inflation_radius (2D) with its subtree, keeping the tree, nn_, goalMotions_,
+  /// inflation_radius (2D), and every motion whose edge from its parent passes within it,
+  /// with its subtree (so no tree path crosses the new inflation disc unless it starts
+  /// inside it), keeping the tree, nn_, goalMotions_,
   /// bestGoalMotion_ and bestCost_ consistent: dead subtree roots are detached from their
   /// surviving parents; each dead motion is removed from nn_, and if any remove() fails
   /// (GNAT, equal distances) or nn_'s size differs from the live tree's, nn_ is rebuilt
@@ -117,6 +119,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) const;
   void rewire(Motion* motion, const std::vector<Motion*>& neighbours);
   bool isStartMotion(const Motion* m) const;
+  /// Non-start motions that lie within inflation_radius of `centre` or whose edge from
+  /// their parent passes within it (2D). An edge from a start inside the disc counts only
+  /// by its end: the start cannot be pruned, and the robot has to leave the disc somehow.
+  std::vector<Motion*> motionsThroughInflation(const Eigen::Vector2d& centre) const;
   std::vector<Motion*> collectSubtrees(const std::vector<Motion*>& roots) const;
   std::vector<Motion*> liveMotions() const;
   void removeFromNearestNeighbors(const std::vector<Motion*>& dead);
