@@ -1,6 +1,8 @@
 #include "analytic_terrain.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/config/plan_config.h"
+#include "pe_rrtstar/estimation/traversability.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
 #include "pe_rrtstar/ompl/terrain_motion_validator.h"
@@ -156,7 +158,7 @@ class BodyChecker : public ::testing::Test {
   }
   std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
   std::shared_ptr<PointCloudMap> map;
-  ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.3 m
+  ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.4 m, h_crit 0.3 m
   ompl::base::SpaceInformationPtr si;
   std::shared_ptr<TerrainValidityChecker> checker;
 };
@@ -186,6 +188,15 @@ TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
   EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), bad, map), InputError);
   EXPECT_THROW(TerrainValidityChecker(si, nullptr, std::make_shared<ObstacleSet>()), InputError);
   EXPECT_THROW(TerrainValidityChecker(si, terrain, nullptr), InputError);
+}
+
+TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
+  const ompl_layer::RobotBodyOptions body;
+  const RobotConfig robot;
+  EXPECT_EQ(body.length, robot.length);
+  EXPECT_EQ(body.width, robot.width);
+  EXPECT_EQ(body.height, robot.height);
+  EXPECT_EQ(body.h_crit, TraversabilityModel{}.h_crit);
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

@@ -18,10 +18,13 @@ namespace pe_rrtstar::ompl_layer {
 struct RobotBodyOptions {
   double length = 0.6;   ///< Along the heading.
   double width = 0.4;    ///< Across the heading.
-  double height = 0.3;   ///< Above the S-Plane; points higher than this pass over the body.
+  /// Above the S-Plane; points higher than this pass over the body. The defaults are
+  /// RobotConfig's (perrt's [robot] section); a test keeps them equal.
+  double height = 0.4;
   /// Map points more than h_crit above the S-Plane are rigid (vegetation below it is
-  /// penetrable). Keep it equal to the estimator's TraversabilityModel::h_crit.
-  double h_crit = 0.25;
+  /// penetrable). Keep it equal to the estimator's TraversabilityModel::h_crit (default
+  /// equal, by test).
+  double h_crit = 0.3;
   double point_radius = 0.01;   ///< Radius of the sphere standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
