@@ -81,7 +81,10 @@ nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
     out["depth"] = {{"l", d.length_scale},       {"sf2", d.signal_variance},
                     {"noise", vectorJson(noise)}, {"nlml", depthNegLogLikelihood(*depth)},
                     {"X", matrixJson(depth->inputs())}, {"Y", vectorJson(depth->depth())},
-                    {"Y_mean", depth->fit().model.outputMean()(0)}};
+                    {"Y_mean", depth->fit().model.outputMean()(0)},
+                    {"angle_variance_scale",
+                     {{"roll", depth->angleScale().roll}, {"pitch", depth->angleScale().pitch},
+                      {"contacts", depth->angleScale().contacts}}}};
   } else {
     out["depth"] = nullptr;
   }

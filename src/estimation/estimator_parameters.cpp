@@ -30,6 +30,12 @@ std::size_t parseCount(const std::string& name, const std::string& text) {
   return static_cast<std::size_t>(v);
 }
 
+bool parseSwitch(const char* name, const std::string& value) {
+  if (value == "1" || value == "true" || value == "on") return true;
+  if (value == "0" || value == "false" || value == "off") return false;
+  throw InputError(std::string("estimator parameter '") + name + "': '" + value + "' is not 0/1, true/false or on/off");
+}
+
 std::string formatNumber(double v) {
   std::ostringstream os;
   os.precision(17);
@@ -87,6 +93,9 @@ const std::vector<Entry>& table() {
       real("training_spacing", "path length between training poses, m", [](auto& p) -> auto& { return p.training.spacing; }),
       real("map_resolution", "map point spacing, m (pf mode's sparsity)", [](auto& p) -> auto& { return p.map_resolution; }),
       count("cache_capacity", "estimates cached per estimator (0: no cache)", [](auto& p) -> auto& { return p.cache_capacity; }),
+      {"calibrate_angles", "1: scale the EP-Plane's angle variances by their error against the Pro-Plane along the trajectory; 0: kappa only",
+       [](P& p, const std::string& v) { p.calibrate_angles = parseSwitch("calibrate_angles", v); },
+       [](const P& p) { return std::string(p.calibrate_angles ? "1" : "0"); }},
       {"seed", "seed of the RANSAC and of the GP restarts",
        [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
        [](const P& p) { return std::to_string(p.surf.seed); }},

@@ -48,12 +48,15 @@ SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const
 SPlaneEstimator::~SPlaneEstimator() = default;
 
 // H_i = z_Surf,i − z_Pro,i at every training contact that has a Surf-Plane, with
-// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i.
+// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i; and, with calibrate_angles, how much the Surf-Plane's
+// angle variances understate its error against the Pro-Plane there.
 void SPlaneEstimator::fitDepth() {
   const Eigen::MatrixXd xy = pro_->trainingInputs();
   const Eigen::MatrixXd y = pro_->trainingOutputs();
   Eigen::MatrixXd inputs(xy.rows(), 2);
   Eigen::VectorXd depth(xy.rows()), noise(xy.rows());
+  std::vector<SurfPlane> surfs;
+  std::vector<PlaneEstimate> pros;
   Eigen::Index n = 0;
   SurfPlaneWorkspace workspace;
   for (Eigen::Index i = 0; i < xy.rows(); ++i) {
@@ -63,10 +66,15 @@ void SPlaneEstimator::fitDepth() {
     depth(n) = surf.z() - y(i, 0);
     noise(n) = params_.pose_variance_z + surf.var_z;
     ++n;
+    surfs.push_back(surf);
+    pros.push_back(pro_->predict(xy(i, 0), xy(i, 1)));
   }
+  const AngleVarianceScale angle_scale = params_.calibrate_angles ? measureAngleVarianceScale(surfs, pros)
+                                                                  : AngleVarianceScale{};
   std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
-  depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr);
+  depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr,
+                 angle_scale);
 }
 
 void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {

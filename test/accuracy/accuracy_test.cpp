@@ -26,6 +26,19 @@ TEST_P(AccuracyOnPreset, ObstaclesAndRegressionBounds) {
   EXPECT_LE(a.pe_far.rmse_pitch, 10.0 * M_PI / 180);
 }
 
+// calibrate_angles against the truth: the fused angles away from the drive get closer to
+// the true ground's (roll and pitch squared errors summed).
+TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
+  EstimatorParameters calibrated;
+  calibrated.calibrate_angles = true;
+  const SceneAccuracy plain = runScene(GetParam(), 1, EstimatorParameters{});
+  const SceneAccuracy a = runScene(GetParam(), 1, calibrated);
+  ASSERT_EQ(a.pe_far.points, plain.pe_far.points);
+  const auto sq = [](double v) { return v * v; };
+  EXPECT_LT(sq(a.pe_far.rmse_roll) + sq(a.pe_far.rmse_pitch), sq(plain.pe_far.rmse_roll) + sq(plain.pe_far.rmse_pitch));
+  EXPECT_EQ(a.pe_far.rmse_z, plain.pe_far.rmse_z) << "heights are fused independently of the angles";
+}
+
 INSTANTIATE_TEST_SUITE_P(Presets, AccuracyOnPreset, ::testing::Values("hillside", "garden", "park"));
 
 }  // namespace

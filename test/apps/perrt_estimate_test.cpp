@@ -52,6 +52,17 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
   for (const char* k : {"l", "sf2", "noise", "nlml", "X", "Y", "Y_mean"}) EXPECT_TRUE(j["depth"].contains(k)) << k;
   EXPECT_EQ(j["pro"]["Omega"].size(), 3u);
   EXPECT_EQ(j["depth"]["noise"].size(), j["depth"]["Y"].size());
+  // calibrate_angles is off by default: the factors are neutral and measured on nothing.
+  EXPECT_EQ(j["depth"]["angle_variance_scale"]["roll"].get<double>(), 1.0);
+  EXPECT_EQ(j["depth"]["angle_variance_scale"]["contacts"].get<int>(), 0);
+  const auto on = perrt("estimate " + inputs() + " --set estimator.calibrate_angles=1 --out '" + path("e1.csv") +
+                        "' --hyper-out '" + path("h1.json") + "'");
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  std::ifstream h1(path("h1.json"));
+  const auto scale = nlohmann::json::parse(h1)["depth"]["angle_variance_scale"];
+  EXPECT_GE(scale["roll"].get<double>(), 1.0);
+  EXPECT_GE(scale["pitch"].get<double>(), 1.0);
+  EXPECT_EQ(scale["contacts"].get<std::size_t>(), j["depth"]["Y"].size());
 }
 
 // H.json is enough to recompute the predictions: in pro mode E.csv's z and var_z are the

@@ -31,11 +31,15 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   p.set("training_size", "150");
   p.set("mode", "pf");
   p.set("h_crit", "1e-1");
+  p.set("calibrate_angles", "on");
   EXPECT_DOUBLE_EQ(p.surf.radius, 0.2);
   EXPECT_DOUBLE_EQ(p.base_height, 0.3);
   EXPECT_EQ(p.training.capacity, 150u);
   EXPECT_EQ(p.mode, EstimatorMode::kPf);
   EXPECT_DOUBLE_EQ(p.traversability.h_crit, 0.1);
+  EXPECT_TRUE(p.calibrate_angles);
+  p.set("calibrate_angles", "0");
+  EXPECT_FALSE(p.calibrate_angles);
 }
 
 TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
@@ -53,6 +57,7 @@ TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
   EXPECT_THROW(p.set("training_size", "1.5"), InputError);
   EXPECT_THROW(p.set("training_size", "-3"), InputError);
   EXPECT_THROW(p.set("mode", "magic"), InputError);
+  EXPECT_THROW(p.set("calibrate_angles", "2"), InputError);
   EXPECT_THROW(p.get("nope"), InputError);
 }
 

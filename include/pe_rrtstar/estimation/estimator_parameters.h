@@ -32,6 +32,12 @@ struct EstimatorParameters {
   TraversabilityModel traversability;   ///< h_crit, s_crit, eps_crit, alpha_*, mu.
   double base_height = 0.15;    ///< Odometry origin above the ground contact, along the body z axis, m.
   double pose_variance_z = 1e-4;  ///< σ²_Pro,z,i of a pose's contact height ("from TF"), m².
+  /// pe mode: scale the EP-Plane's roll/pitch variances by how much the Surf-Plane's
+  /// understate its angle error against the Pro-Plane along the trajectory
+  /// (AngleVarianceScale). Off by default (the paper's κ-times-residual variances): it
+  /// lowers the angle error (docs/accuracy.md) but changes the planner's paths, and one
+  /// scene test then crosses a bush (docs/accuracy.md says which).
+  bool calibrate_angles = false;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing
