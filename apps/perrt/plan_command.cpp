@@ -200,7 +200,8 @@ int runPlan(const std::vector<std::string>& args) {
   report["planner"] = config.planner.name;
   report["solved"] = solved;
   report["exact"] = exact;
-  report["path_valid"] = solutionPassesCheck(problem);
+  const bool path_valid = solutionPassesCheck(problem);
+  report["path_valid"] = path_valid;
   report["path_length"] = length3d(path);
   report["path_cost"] = std::isfinite(cost) ? nlohmann::json(cost) : nlohmann::json(nullptr);
   report["planning_time_s"] = stats.planning_time_s;
@@ -243,7 +244,7 @@ int runPlan(const std::vector<std::string>& args) {
             << " | " << stats.time_to_first_solution_s << " | " << data.numVertices() << " | "
             << problem.obstacles->size() << " |\n\nwrote path.csv, report.json, map.png"
             << (path.empty() ? "" : ", path.ply") << " to " << fs::absolute(out).lexically_normal().string() << "\n";
-  if (exact && !report["path_valid"].get<bool>())
+  if (exact && !path_valid)
     std::cerr << "perrt plan: warning: the exact path fails the space's check() against the " << problem.obstacles->size()
               << " obstacles found\n";
   if (!exact) {

@@ -10,19 +10,21 @@
 namespace pe_rrtstar {
 namespace {
 
-// max(1, (mean (a − b)² − mean var_b) / mean var_a) over the pairs.
-double understatement(const std::vector<double>& a, const std::vector<double>& var_a, const std::vector<double>& b,
-                      const std::vector<double>& var_b) {
-  double err2 = 0.0, sum_var_a = 0.0, sum_var_b = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    err2 += (a[i] - b[i]) * (a[i] - b[i]);
-    sum_var_a += var_a[i];
-    sum_var_b += var_b[i];
+// Sums over the contacts for one angle: the squared Surf − Pro differences and both
+// variances; factor() is max(1, (Σ(surf − pro)² − Σvar_pro) / Σvar_surf).
+struct Understatement {
+  double err2 = 0.0, var_surf = 0.0, var_pro = 0.0;
+  void add(double surf, double surf_variance, double pro, double pro_variance) {
+    err2 += (surf - pro) * (surf - pro);
+    var_surf += surf_variance;
+    var_pro += pro_variance;
   }
-  if (!(sum_var_a > 0.0)) return 1.0;
-  const double ratio = (err2 - sum_var_b) / sum_var_a;
-  return std::isfinite(ratio) ? std::max(1.0, ratio) : 1.0;
-}
+  double factor() const {
+    if (!(var_surf > 0.0)) return 1.0;
+    const double ratio = (err2 - var_pro) / var_surf;
+    return std::isfinite(ratio) ? std::max(1.0, ratio) : 1.0;
+  }
+};
 
 }  // namespace
 
@@ -31,22 +33,18 @@ AngleVarianceScale measureAngleVarianceScale(const std::vector<SurfPlane>& surf,
   if (surf.size() != pro.size())
     throw InputError("angle variance scale: " + std::to_string(surf.size()) + " Surf-Planes but " +
                      std::to_string(pro.size()) + " Pro-Planes");
-  std::vector<double> r_s, vr_s, r_p, vr_p, p_s, vp_s, p_p, vp_p;
+  Understatement roll, pitch;
+  std::size_t contacts = 0;
   for (std::size_t i = 0; i < surf.size(); ++i) {
     const SurfPlane& s = surf[i];
     const PlaneEstimate& p = pro[i];
     if (!s.valid() || !std::isfinite(p.roll + p.pitch + p.var_roll + p.var_pitch)) continue;
-    r_s.push_back(s.roll);
-    vr_s.push_back(s.var_roll);
-    r_p.push_back(p.roll);
-    vr_p.push_back(p.var_roll);
-    p_s.push_back(s.pitch);
-    vp_s.push_back(s.var_pitch);
-    p_p.push_back(p.pitch);
-    vp_p.push_back(p.var_pitch);
+    roll.add(s.roll, s.var_roll, p.roll, p.var_roll);
+    pitch.add(s.pitch, s.var_pitch, p.pitch, p.var_pitch);
+    ++contacts;
   }
-  if (r_s.size() < std::max<std::size_t>(min_contacts, 1)) return {};
-  return {understatement(r_s, vr_s, r_p, vr_p), understatement(p_s, vp_s, p_p, vp_p), r_s.size()};
+  if (contacts < std::max<std::size_t>(min_contacts, 1)) return {};
+  return {roll.factor(), pitch.factor(), contacts};
 }
 
 VegetationDepth::VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth,

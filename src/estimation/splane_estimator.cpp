@@ -66,6 +66,7 @@ void SPlaneEstimator::fitDepth() {
     depth(n) = surf.z() - y(i, 0);
     noise(n) = params_.pose_variance_z + surf.var_z;
     ++n;
+    if (!params_.calibrate_angles) continue;  // the Pro-Plane predictions serve only that
     surfs.push_back(surf);
     pros.push_back(pro_->predict(xy(i, 0), xy(i, 1)));
   }

@@ -28,10 +28,10 @@ namespace pe_rrtstar::ompl_layer {
 /// (every non-start node within `inflation_radius` metres (2D), or whose incoming edge
 /// passes that close, is removed with its whole subtree) and joins the ObstacleSet;
 /// otherwise the node is rejected if it lies within `inflation_radius` of a known obstacle
-/// (InflationCheck), has τ >= 1 or fails the space's validity checker (body check). A surviving node gets the cheapest parent among its
-/// neighbours (cost parent→new with τ(new)), and rewires them (cost new→neighbour with
-/// τ(neighbour)); nodes in the goal region become goal motions. Edges are checked with the
-/// space's motion validator.
+/// (InflationCheck), has τ >= 1 or fails the space's validity checker (body check). A
+/// surviving node gets the cheapest parent among its neighbours (cost parent→new with
+/// τ(new)), and rewires them (cost new→neighbour with τ(neighbour)); nodes in the goal
+/// region become goal motions. Edges are checked with the space's motion validator.
 ///
 /// Uses the problem's optimisation objective (a TraversabilityObjective normally; its
 /// estimator and the validity checker's should be this planner's). Tree pruning, pruned
@@ -97,12 +97,12 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// PurnBranch around the 2D point `centre`: removes every non-start motion within
   /// inflation_radius (2D), and every motion whose edge from its parent passes within it,
   /// with its subtree (so no tree path crosses the new inflation disc unless it starts
-  /// inside it), keeping the tree, nn_, goalMotions_,
-  /// bestGoalMotion_ and bestCost_ consistent: dead subtree roots are detached from their
-  /// surviving parents; each dead motion is removed from nn_, and if any remove() fails
-  /// (GNAT, equal distances) or nn_'s size differs from the live tree's, nn_ is rebuilt
-  /// from the live tree; dead goal motions are erased, the best goal motion re-chosen (the
-  /// problem's solutions are cleared if it died); states then motions are freed.
+  /// inside it), keeping the tree, nn_, goalMotions_, bestGoalMotion_ and bestCost_
+  /// consistent: dead subtree roots are detached from their surviving parents; each dead
+  /// motion is removed from nn_, and if any remove() fails (GNAT, equal distances) or
+  /// nn_'s size differs from the live tree's, nn_ is rebuilt from the live tree; dead goal
+  /// motions are erased, the best goal motion re-chosen (the problem's solutions are
+  /// cleared if it died); states then motions are freed.
   /// Returns how many motions were removed.
   std::size_t purnBranch(const Eigen::Vector2d& centre);
 
