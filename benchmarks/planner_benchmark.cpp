@@ -1,7 +1,10 @@
 // bench_planner: PE-RRT* on a generated scene (hillside by default), timed over seeds.
 //
 //   bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S]
-//                 [--resolution M] [--size M] [--compare 0|1]
+//                 [--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N]
+//                 [--params NAME=VALUE[,NAME=VALUE...]]   (PE-RRT*'s planner parameters, by name)
+//                 [--trace 0|1]   (part 1 prints every change of the best cost: ms, cost)
+//                 [--padding M]   (the robot body's safety margin, [robot] padding)
 //
 // Part 1, PE-RRT* alone, one run per planner seed 1..runs, each `--time` seconds (5 s):
 //   first  = wall time from solve() to the first exact solution (the estimator and
@@ -20,6 +23,7 @@
 // The best cost is read between iterations (through the termination condition, at most
 // every 0.2 ms), so times are exact to that and add no thread. Medians are printed.
 
+#include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
@@ -42,6 +46,7 @@
 #include <sstream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -62,7 +67,25 @@ struct Options {
   bool compare = true;
   std::uint64_t planner_seed = 1;
   unsigned iterations = 0;  ///< > 0: part 1 stops after this many iterations and prints CPU time
+  std::vector<std::pair<std::string, std::string>> pe_params;  ///< set on every PE-RRT* by name
+  bool trace = false;  ///< part 1 also prints every best-cost change (time, cost)
+  double padding = pe_rrtstar::RobotConfig{}.padding;  ///< the body's safety margin (m)
 };
+
+// "a=1,b=2" -> {{a, 1}, {b, 2}}; exits with a message on an entry without '='.
+std::vector<std::pair<std::string, std::string>> parseParams(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "bench_planner: --params entry '" << item << "' is not NAME=VALUE\n";
+      std::exit(2);
+    }
+    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+  }
+  return out;
+}
 
 Options parseOptions(int argc, char** argv) {
   Options o;
@@ -70,7 +93,8 @@ Options parseOptions(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
   if (argc % 2 == 0) {
     std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
-                 "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N]\n";
+                 "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N] "
+                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M]\n";
     std::exit(2);
   }
   for (const auto& [key, value] : args) {
@@ -84,6 +108,9 @@ Options parseOptions(int argc, char** argv) {
     else if (key == "--resolution") o.resolution = std::stod(value);
     else if (key == "--size") o.size = std::stod(value);
     else if (key == "--compare") o.compare = value != "0";
+    else if (key == "--params") o.pe_params = parseParams(value);
+    else if (key == "--trace") o.trace = value != "0";
+    else if (key == "--padding") o.padding = std::stod(value);
     else {
       std::cerr << "bench_planner: unknown option " << key << "\n";
       std::exit(2);
@@ -117,15 +144,27 @@ struct Problem {
   ob::PlannerPtr planner;
 };
 
-Problem makeProblem(const SceneInputs& in, const std::string& planner_name) {
+// Sets each (name, value) through the planner's ParamSet; exits naming a rejected one.
+void setParameters(ob::Planner& planner, const std::vector<std::pair<std::string, std::string>>& params) {
+  for (const auto& [name, value] : params) {
+    if (!planner.params().setParam(name, value)) {
+      std::cerr << "bench_planner: " << planner.getName() << " rejects parameter " << name << " = " << value << "\n";
+      std::exit(2);
+    }
+  }
+}
+
+Problem makeProblem(const SceneInputs& in, const std::string& planner_name, const Options& o) {
   Problem p;
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
   pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(in.scene, p.estimator, in.map, in.params);
+  inputs.body.padding = o.padding;
   inputs.check_endpoint_terrain = false;  // PrevMap's view may reject an endpoint: a failed run
   const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
   p.si = problem.si;
   p.pdef = problem.pdef;
   p.planner = pl::allocatePlanner(planner_name, p.si, problem.planner_context);
+  if (planner_name == "PERRTstar") setParameters(*p.planner, o.pe_params);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();
   return p;
@@ -201,7 +240,7 @@ void runAlone(const SceneInputs& in, const Options& o) {
   std::cout << "PE-RRT* alone, " << o.time << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations\n";
   std::vector<double> first, conv;
   for (unsigned seed = 1; seed <= o.runs; ++seed) {
-    const Problem p = makeProblem(in, "PERRTstar");
+    const Problem p = makeProblem(in, "PERRTstar", o);
     const std::clock_t cpu0 = std::clock();
     const Trace t = runTimed(p, o.time, *p.estimator, o.iterations);
     const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
@@ -210,6 +249,11 @@ void runAlone(const SceneInputs& in, const Options& o) {
     std::cout << "  " << std::setw(4) << seed << " " << std::setw(6) << ms(first.back()) << " " << std::setw(6)
               << ms(conv.back()) << "  " << std::setw(8) << std::setprecision(4) << t.finalCost() << "  "
               << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "\n";
+    if (o.trace) {
+      std::cout << "        trace:";
+      for (const auto& [time, cost] : t.points) std::cout << " " << ms(time) << ":" << std::setprecision(4) << cost;
+      std::cout << "\n";
+    }
   }
   std::cout << "  median first solution " << ms(median(first)) << " ms, within 2% of the " << o.time << "-s cost "
             << ms(median(conv)) << " ms\n";
@@ -221,9 +265,9 @@ void runCompare(const SceneInputs& in, const Options& o) {
                "  seed  PE first  PE total  PE cost  PM first  PM total  PM cost\n";
   std::vector<double> pe_first, pe_total, pm_first, pm_total, pe_cost, pm_cost;
   for (unsigned seed = 1; seed <= o.runs; ++seed) {
-    const Problem pe = makeProblem(in, "PERRTstar");
+    const Problem pe = makeProblem(in, "PERRTstar", o);
     const Trace a = runTimed(pe, o.compare_time, *pe.estimator);
-    const Problem pm = makeProblem(in, "PrevMapRRTstar");
+    const Problem pm = makeProblem(in, "PrevMapRRTstar", o);
     const Trace b = runTimed(pm, o.compare_time, *pe.estimator);
     pe_first.push_back(a.firstSolution());
     pe_total.push_back(a.timeToWithin(a.finalCost(), 1.02));

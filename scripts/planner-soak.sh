@@ -9,17 +9,20 @@
 #    ceil(length / plane_radius) equal steps, as TerrainMotionValidator does) is an
 #    obstacle or has tau >= 1 when re-estimated independently with `perrt estimate`.
 # Counts, without failing (issue 6's safety, reported for the record):
-#  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): the robot's swept
-#    strip (half its 0.4 m width) meets an obstacle, the vegetation crossed is above h_crit,
-#    or the true slope crossed exceeds s_crit + 5 degrees (the scene planning test's margin);
+#  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
+#    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
+#    plus the body check's 0.1 m padding, the strip its padded box sweeps), the vegetation
+#    crossed is above h_crit, or the true slope crossed exceeds s_crit + 5 degrees (the
+#    scene planning test's margin);
 #  - paths with points of tau >= 1 only between those check points (every 5 cm): the
 #    estimate's cm-scale scatter, which no finite check step removes.
-#   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]      (PERRT selects the program)
+#   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius)
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 perrt="${PERRT:-$root/build/bin/perrt}"
 runs="${1:-200}"
 limit="${2:-0.3}"
+robot_radius="${SOAK_ROBOT_RADIUS:-0.3}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
@@ -79,7 +82,7 @@ PY
     "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
       --queries "$out/q_$q.csv" --out "$out/e_$q.csv" >/dev/null 2>&1 || problem="perrt estimate failed"
   done
-  "$perrt" eval --scene "$work/$p" --path "$out/path.csv" --robot-radius 0.2 >"$out/eval.json" 2>/dev/null ||
+  "$perrt" eval --scene "$work/$p" --path "$out/path.csv" --robot-radius "$robot_radius" >"$out/eval.json" 2>/dev/null ||
     problem="perrt eval failed"
   if [ -z "$problem" ]; then
     problem=$(python3 - "$out" "$work/$p/scene.cfg" <<'PY'
@@ -96,7 +99,7 @@ e = json.load(open(d + "/eval.json"))
 out = []
 if b:
     print("invalid: %d of %d check points obstacle or tau>=1" % (len(b), len(rows))); sys.exit()
-if e["collision"]: out.append("swept strip meets a %s (clearance %.2f m)" % (e["nearest_obstacle"]["kind"], e["min_clearance"]))
+if e["collision"]: out.append("a %s within the robot radius (clearance %.2f m)" % (e["nearest_obstacle"]["kind"], e["min_clearance"]))
 if e["max_vegetation"] > h_crit: out.append("true vegetation %.2f m > h_crit" % e["max_vegetation"])
 if e["max_slope_deg"] > s_crit + 5: out.append("true slope %.1f deg > s_crit + 5" % e["max_slope_deg"])
 dense_rows, dense_bad = bad("e_dense.csv")

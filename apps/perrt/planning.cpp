@@ -132,10 +132,7 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   in.estimator = p.estimator;
   in.map = params.mode == pe_rrtstar::EstimatorMode::kPro ? nullptr : inputs.map;
   std::tie(in.lower, in.upper) = planningBounds(config, inputs.map.get());
-  in.body.length = config.robot.length;
-  in.body.width = config.robot.width;
-  in.body.height = config.robot.height;
-  in.body.h_crit = params.traversability.h_crit;
+  in.body = pe_rrtstar::ompl_layer::robotBody(config.robot, params);
   in.motion_resolution = params.surf.radius;
   in.start = config.problem.start;
   in.goal = config.problem.goal;

@@ -89,19 +89,25 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   return p;
 }
 
+RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& parameters) {
+  RobotBodyOptions body;
+  body.length = robot.length;
+  body.width = robot.width;
+  body.height = robot.height;
+  body.padding = robot.padding;
+  body.h_crit = parameters.traversability.h_crit;
+  return body;
+}
+
 TerrainProblemInputs sceneProblemInputs(const Scene& scene, std::shared_ptr<const TerrainEstimator> estimator,
                                         std::shared_ptr<const PointCloudMap> map,
                                         const EstimatorParameters& parameters) {
-  const RobotConfig robot;
   TerrainProblemInputs in;
   in.estimator = std::move(estimator);
   in.map = std::move(map);
   in.lower = scene.lower;
   in.upper = scene.upper;
-  in.body.length = robot.length;
-  in.body.width = robot.width;
-  in.body.height = robot.height;
-  in.body.h_crit = parameters.traversability.h_crit;
+  in.body = robotBody(RobotConfig{}, parameters);
   in.motion_resolution = parameters.surf.radius;
   in.start = scene.start;
   in.goal = scene.goal;

@@ -3,6 +3,8 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/plane/orientation.h"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <ompl/base/SpaceInformation.h>
@@ -49,6 +51,8 @@ void RobotBodyOptions::validate() const {
   requirePositive("height", height);
   requirePositive("h_crit", h_crit);
   requirePositive("point_radius", point_radius);
+  if (!(padding >= 0.0) || !std::isfinite(padding))
+    throw InputError("robot body: padding must be finite and >= 0 (got " + std::to_string(padding) + ")");
   if (yaw_samples == 0) throw InputError("robot body: yaw_samples must be >= 1 (got 0)");
 }
 
@@ -108,8 +112,11 @@ double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
   std::vector<Eigen::Vector3d> rigid;
   if (!body_.enabled || !map_ || map_->empty()) return rigid;
-  const double footprint = 0.5 * std::hypot(body_.length, body_.width) + body_.point_radius;
   const Eigen::Vector3d n = supportNormal(e);
+  // The box's circumscribed circle, plus how far its top leans out on a slope.
+  const double footprint =
+      0.5 * std::hypot(body_.length, body_.width + 2.0 * body_.padding) +
+      body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
   const Eigen::Vector3d centre(e.x, e.y, e.support.z);
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
@@ -138,21 +145,31 @@ bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::v
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const {
   const std::vector<Eigen::Vector3d> rigid = rigidPoints(e);
   if (rigid.empty()) return false;  // the common case: no FCL object is built
-  const fcl::Boxd box(body_.length, body_.width, body_.height);
-  const fcl::Sphered sphere(body_.point_radius);
+  const fcl::Boxd box(body_.length, body_.width + 2.0 * body_.padding, body_.height);
   const Eigen::Vector3d n = supportNormal(e);
-  const Eigen::Vector3d centre = Eigen::Vector3d(e.x, e.y, e.support.z) + n * (0.5 * body_.height);
+  const Eigen::Vector3d ground(e.x, e.y, e.support.z);
+  const Eigen::Vector3d centre = ground + n * (0.5 * body_.height);
+  // A rigid point stands for the structure under it down to the S-Plane (a trunk's base,
+  // a rock's flank lower than h_crit): a vertical capsule of the point's radius. On a
+  // slope the box leans, and a sphere per point would let the box's low uphill edge slip
+  // under a trunk's rigid part.
+  std::vector<std::pair<fcl::Capsuled, fcl::Transform3d>> columns;
+  columns.reserve(rigid.size());
+  for (const auto& p : rigid) {
+    const double drop = n.dot(p - ground) / n.z();  // vertical distance down to the S-Plane: > 0
+    if (!(drop > 0.0) || !std::isfinite(drop)) continue;  // only a vertical plane (n.z = 0) gets here
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translation() = p - Eigen::Vector3d(0.0, 0.0, 0.5 * drop);
+    columns.emplace_back(fcl::Capsuled(body_.point_radius, drop), pose);
+  }
   const fcl::CollisionRequestd request;
   for (std::size_t i = 0; i < count; ++i) {
-    const double yaw = yaws[i];
     fcl::Transform3d box_pose = fcl::Transform3d::Identity();
-    box_pose.linear() = bodyRotation(e, yaw);
+    box_pose.linear() = bodyRotation(e, yaws[i]);
     box_pose.translation() = centre;
-    for (const auto& p : rigid) {
-      fcl::Transform3d point_pose = fcl::Transform3d::Identity();
-      point_pose.translation() = p;
+    for (const auto& [capsule, pose] : columns) {
       fcl::CollisionResultd result;
-      if (fcl::collide(&box, box_pose, &sphere, point_pose, request, result) > 0) return true;
+      if (fcl::collide(&box, box_pose, &capsule, pose, request, result) > 0) return true;
     }
   }
   return false;

@@ -27,6 +27,12 @@ double positive(const IniEntry& e) {
   return v;
 }
 
+double nonNegative(const IniEntry& e) {
+  const double v = number(e);
+  if (!(v >= 0.0)) throwEntryError(e, "must be >= 0");
+  return v;
+}
+
 std::uint64_t count(const IniEntry& e) {
   const double v = number(e);
   if (v < 0.0 || v != std::floor(v) || v > 1e15) throwEntryError(e, "not a non-negative integer");
@@ -101,7 +107,8 @@ void readRobot(PlanConfig& c) {
     if (e->key == "length") c.robot.length = positive(*e);
     else if (e->key == "width") c.robot.width = positive(*e);
     else if (e->key == "height") c.robot.height = positive(*e);
-    else throwEntryError(*e, "unknown key in [robot] (length, width, height)");
+    else if (e->key == "padding") c.robot.padding = nonNegative(*e);
+    else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding)");
   }
 }
 

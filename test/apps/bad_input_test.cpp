@@ -146,6 +146,7 @@ TEST_F(BadInput, NonPositiveRadiiAndSizes) {
   expectFailure("--set problem.threshold=-0.3", {"problem.threshold", "must be > 0"});
   expectFailure("--set robot.length=0", {"robot.length", "must be > 0"});
   expectFailure("--set robot.width=-1", {"robot.width", "must be > 0"});
+  expectFailure("--set robot.padding=-0.1", {"robot.padding", "must be >= 0"});
 }
 
 TEST_F(BadInput, AlphasNotSummingToOne) {

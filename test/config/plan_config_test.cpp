@@ -56,8 +56,10 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   test::TempDir dir;
   const std::string path = dir.path("plan.cfg");
   test::writeText(path, kConfig);
-  const PlanConfig c = PlanConfig::read(path, {"estimator.base_height=0.3", "problem.goal.x=-4"});
+  const PlanConfig c =
+      PlanConfig::read(path, {"estimator.base_height=0.3", "problem.goal.x=-4", "robot.padding=0"});
   EXPECT_DOUBLE_EQ(c.estimator.base_height, 0.3);
+  EXPECT_DOUBLE_EQ(c.robot.padding, 0.0);
   EXPECT_DOUBLE_EQ(c.problem.goal.x(), -4.0);
   EXPECT_NE(errorOf(path, {"estimator.base_hieght=0.3"}).find("--set"), std::string::npos);
 }

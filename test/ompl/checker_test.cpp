@@ -13,6 +13,8 @@
 
 #include <ompl/util/RandomNumbers.h>
 
+#include <cmath>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -148,6 +150,7 @@ class BodyChecker : public ::testing::Test {
     auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
     space->setBounds(0.0, 4.0);
     si = std::make_shared<ompl::base::SpaceInformation>(space);
+    body.padding = 0.0;  // the bare box; PaddingWidensTheBoxAcrossTheHeading tests the margin
     checker = std::make_shared<TerrainValidityChecker>(si, terrain, std::make_shared<ObstacleSet>(), body, map);
   }
   ompl::base::ScopedState<> state(double x, double y) const {
@@ -158,7 +161,7 @@ class BodyChecker : public ::testing::Test {
   }
   std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
   std::shared_ptr<PointCloudMap> map;
-  ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.4 m, h_crit 0.3 m
+  ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.4 m, h_crit 0.3 m, no padding
   ompl::base::SpaceInformationPtr si;
   std::shared_ptr<TerrainValidityChecker> checker;
 };
@@ -171,6 +174,57 @@ TEST_F(BodyChecker, RigidPointsInsideTheBodyMakeTheStateInvalid) {
   EXPECT_TRUE(checker->isValid(state(2.3, 2.0).get(), 1.5707963267948966));
   EXPECT_FALSE(checker->isValid(state(2.3, 2.0).get()));  // some yaw collides
   EXPECT_TRUE(checker->isValid(state(2.5, 2.0).get()));   // beyond the circumscribed footprint
+}
+
+TEST_F(BodyChecker, PaddingWidensTheBoxAcrossTheHeading) {
+  ompl_layer::RobotBodyOptions padded = body;
+  padded.padding = 0.1;
+  const TerrainValidityChecker with_margin(si, terrain, std::make_shared<ObstacleSet>(), padded, map);
+  // The trunk's surface is at x = 2.05. Side-on at 2.3 the bare half-width 0.2 clears it,
+  // the padded 0.3 does not; head-on at 2.42 both half-lengths are 0.3: no collision.
+  const double side_on = 1.5707963267948966;
+  EXPECT_TRUE(checker->isValid(state(2.3, 2.0).get(), side_on));
+  EXPECT_FALSE(with_margin.isValid(state(2.3, 2.0).get(), side_on));
+  EXPECT_TRUE(checker->isValid(state(2.42, 2.0).get(), 0.0));
+  EXPECT_TRUE(with_margin.isValid(state(2.42, 2.0).get(), 0.0));
+  // A state alone turns in place: 0.4 m from the surface is outside the bare box's
+  // circumscribed circle (0.36 m) but inside the padded one's (0.6 × 0.6 m: 0.42 m).
+  EXPECT_TRUE(checker->isValid(state(2.45, 2.0).get()));
+  EXPECT_FALSE(with_margin.isValid(state(2.45, 2.0).get()));
+  EXPECT_TRUE(with_margin.isValid(state(2.55, 2.0).get()));
+  padded.padding = -0.01;
+  EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), padded, map), InputError);
+  padded.padding = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), padded, map), InputError);
+}
+
+// On a 25° slope the box leans downhill, and its uphill face rises away from a trunk uphill:
+// a bare box 0.18 m beside the trunk's surface misses every trunk point above h_crit (the
+// face is there only 0.13 m above the ground) but hits the trunk's base, which the rigid
+// points above stand for.
+TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
+  const double gx = std::tan(25.0 * 3.14159265358979323846 / 180.0);
+  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, 0.05, 0.0, gx, 0.0);
+  const auto trunk = test::trunk(2.0, 2.0, 0.05, 2.0 * gx, 2.0 * gx + 1.0, 0.02);
+  pts.insert(pts.end(), trunk.begin(), trunk.end());
+  const auto map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+  auto terrain = std::make_shared<test::AnalyticTerrain>();
+  terrain->lo = {0.0, 0.0};
+  terrain->hi = {4.0, 4.0};
+  terrain->gx = gx;
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 4.0);
+  const auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  ompl_layer::RobotBodyOptions body;
+  body.padding = 0.0;
+  const TerrainValidityChecker checker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  ompl::base::ScopedState<> s(space);
+  const double side_on = 1.5707963267948966;  // the box's width along the slope
+  s[1] = 2.0;
+  s[0] = 2.0 - 0.05 - 0.18;  // uphill face's foot at 0.2·cos 25° = 0.181 m: touches the base
+  EXPECT_FALSE(checker.isValid(s.get(), side_on));
+  s[0] = 2.0 - 0.05 - 0.2;  // beyond the foot
+  EXPECT_TRUE(checker.isValid(s.get(), side_on));
 }
 
 TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
@@ -196,6 +250,7 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.length, robot.length);
   EXPECT_EQ(body.width, robot.width);
   EXPECT_EQ(body.height, robot.height);
+  EXPECT_EQ(body.padding, robot.padding);
   EXPECT_EQ(body.h_crit, TraversabilityModel{}.h_crit);
 }
 

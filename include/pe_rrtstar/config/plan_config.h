@@ -19,6 +19,7 @@ struct RobotConfig {
   double length = 0.6;
   double width = 0.4;
   double height = 0.4;
+  double padding = 0.1;  ///< Safety margin added to both sides of the box across the heading.
 };
 
 /// [problem]: what to plan. Paths are absolute (resolved against the file's directory).

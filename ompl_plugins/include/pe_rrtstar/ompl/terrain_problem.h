@@ -19,6 +19,7 @@
 namespace pe_rrtstar {
 struct Scene;
 struct EstimatorParameters;
+struct RobotConfig;
 }  // namespace pe_rrtstar
 
 namespace pe_rrtstar::ompl_layer {
@@ -62,6 +63,11 @@ struct TerrainProblem {
 ///         (a planner would silently find nothing); installTerrainChecking's errors for
 ///         invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
+
+/// The body options of a [robot] section: its box and padding, with the estimator's h_crit
+/// as the rigid-point height (the two must agree: vegetation lower than h_crit is neither
+/// an obstacle to the estimator nor rigid to the body).
+RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& parameters);
 
 /// The inputs `perrt plan` uses on a generated scene's scene.cfg: the scene's box, start and
 /// goal, [problem]'s default goal threshold, [robot]'s default body (RobotConfig) with the

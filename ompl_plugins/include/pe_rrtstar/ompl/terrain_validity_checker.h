@@ -25,7 +25,13 @@ struct RobotBodyOptions {
   /// penetrable). Keep it equal to the estimator's TraversabilityModel::h_crit (default
   /// equal, by test).
   double h_crit = 0.3;
-  double point_radius = 0.01;   ///< Radius of the sphere standing for one rigid map point.
+  /// Added to both sides of the box across the heading for the rigid-point test (the box
+  /// tested is length × (width + 2·padding) × height): room for the sideways
+  /// path-following error, where a motion passes rigid structure. Along the heading the
+  /// next check point's box covers. With the defaults the tested half-width, 0.3 m, is
+  /// `perrt eval`'s default robot radius. >= 0.
+  double padding = 0.1;
+  double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
 
@@ -37,13 +43,16 @@ struct RobotBodyOptions {
 ///
 /// A state is valid when its TerrainEstimate has a surface, is no obstacle, has τ < 1,
 /// lies farther than the inflation radius from every obstacle of the shared ObstacleSet,
-/// and the robot body hits no rigid point. The body is a length × width × height box whose
-/// bottom rests on the S-Plane: centre at (x, y, z_S) + n·height/2 with n the S-Plane normal,
-/// rotated by the heading about n. Rigid points are map points within the box's
-/// circumscribed footprint circle that stand more than h_crit above the S-Plane; only when
-/// some exist (rare) are FCL objects built and the box tested against a small sphere per
-/// point. isValid(state) is yaw-independent and conservative: it requires every one of
-/// `yaw_samples` headings to be collision-free (the robot may turn in place there);
+/// and the robot body hits no rigid point. The body is a length × width × height box,
+/// widened by `padding` on both sides, whose bottom rests on the S-Plane: centre at
+/// (x, y, z_S) + n·height/2 with n the S-Plane normal, rotated by the heading about n.
+/// Rigid points are map points within the box's circumscribed footprint circle (widened by
+/// the lean of its top on a slope) that stand more than h_crit above the S-Plane; each
+/// stands for the structure under it down to the S-Plane (a trunk's base, a rock's flank):
+/// only when some exist (rare) are FCL objects built and the box tested against a vertical
+/// capsule of `point_radius` from each point down to the plane. isValid(state) is
+/// yaw-independent and conservative: it requires every one of `yaw_samples` headings to be
+/// collision-free (the robot may turn in place there);
 /// isValid(state, yaw) tests one heading (used along motions).
 ///
 /// clearance(state) is the 2D distance in metres from the state to the nearest known
