@@ -60,10 +60,23 @@ double proNegLogLikelihood(const pe_rrtstar::Proprioception& pro) {
 double depthNegLogLikelihood(const pe_rrtstar::VegetationDepth& depth) {
   const auto& model = depth.fit().model;
   const auto& h = model.hyperparameters();
-  const Eigen::VectorXd y = depth.depth().array() - model.outputMean()(0);
+  const Eigen::VectorXd y = depth.gpTargets().array() - model.outputMean()(0);
   const Eigen::Vector3d params(std::log(h.length_scale), std::log(h.signal_variance),
                                std::log(h.noise_variance / h.signal_variance));
   return pe_rrtstar::heteroscedasticNegLogLikelihood(depth.inputs(), y, depth.noise(), params, nullptr);
+}
+
+// The depth's line in the Surf-Plane point count K (null without one): the GP's targets are
+// Y − (intercept + slope·K) − Y_mean, and Ĥ(x) = intercept + slope·K(x) + Y_mean + k*ᵀK′⁻¹(…).
+nlohmann::json trendJson(const pe_rrtstar::VegetationDepth& depth) {
+  const pe_rrtstar::DepthTrend& t = depth.trend();
+  if (t.contacts == 0) return nullptr;
+  return {{"intercept", t.intercept},
+          {"slope", t.slope},
+          {"residual_variance", t.residual_variance},
+          {"unscaled_covariance", matrixJson(t.unscaled_covariance)},
+          {"contacts", t.contacts},
+          {"K", vectorJson(depth.features())}};
 }
 
 nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
@@ -84,11 +97,21 @@ nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
                     {"Y_mean", depth->fit().model.outputMean()(0)},
                     {"angle_variance_scale",
                      {{"roll", depth->angleScale().roll}, {"pitch", depth->angleScale().pitch},
-                      {"contacts", depth->angleScale().contacts}}}};
+                      {"contacts", depth->angleScale().contacts}}},
+                    {"trend", trendJson(*depth)}};
   } else {
     out["depth"] = nullptr;
   }
   return out;
+}
+
+// `perrt estimate` reads only [estimator]: a bare NAME=VALUE (no section before the '=')
+// is estimator.NAME=VALUE, the form issue 5's command line uses.
+std::string estimatorAssignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  const bool bare = eq != std::string::npos && eq > 0 && (dot == std::string::npos || dot > eq);
+  return bare ? "estimator." + assignment : assignment;
 }
 
 }  // namespace
@@ -105,7 +128,7 @@ int runEstimate(const std::vector<std::string>& args) {
        "CSV written: x,y,z,roll,pitch,var_z,var_roll,var_pitch,z_surf,h,tau,obstacle (nan where no surface)")
       ("mode", po::value(&mode), "pe (default), pf or pro; overrides the configuration")
       ("config", po::value(&config_path), "configuration file; its [estimator] section is read")
-      ("set", po::value(&sets)->composing(), "estimator.NAME=VALUE override, repeatable")
+      ("set", po::value(&sets)->composing(), "NAME=VALUE (or estimator.NAME=VALUE) override, repeatable")
       ("hyper-out", po::value(&hyper_path), "JSON written with both fitted GPs");
   po::variables_map vm;
   if (!parseOptions("estimate", "--trajectory T.tum --queries Q.csv --out E.csv [--map M] [options]", options, {},
@@ -113,7 +136,7 @@ int runEstimate(const std::vector<std::string>& args) {
     return kOk;
 
   pe_rrtstar::IniFile config = config_path.empty() ? pe_rrtstar::IniFile() : pe_rrtstar::IniFile::read(config_path);
-  for (const auto& s : sets) config.override(s);
+  for (const auto& s : sets) config.override(estimatorAssignment(s));
   if (!mode.empty()) config.override("estimator.mode=" + mode);
   pe_rrtstar::EstimatorParameters params;
   pe_rrtstar::applyEstimatorConfig(config, params);

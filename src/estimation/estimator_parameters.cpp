@@ -67,6 +67,14 @@ Entry count(const char* name, const char* description, Field field) {
           }};
 }
 
+// An on/off parameter reached through `field`, written 0/1.
+template <class Field>
+Entry toggle(const char* name, const char* description, Field field) {
+  return {name, description,
+          [name, field](EstimatorParameters& p, const std::string& v) { field(p) = parseSwitch(name, v); },
+          [field](const EstimatorParameters& p) { return std::string(field(p) ? "1" : "0"); }};
+}
+
 const std::vector<Entry>& table() {
   using P = EstimatorParameters;
   static const std::vector<Entry> entries = {
@@ -93,9 +101,10 @@ const std::vector<Entry>& table() {
       real("training_spacing", "path length between training poses, m", [](auto& p) -> auto& { return p.training.spacing; }),
       real("map_resolution", "map point spacing, m (pf mode's sparsity)", [](auto& p) -> auto& { return p.map_resolution; }),
       count("cache_capacity", "estimates cached per estimator (0: no cache)", [](auto& p) -> auto& { return p.cache_capacity; }),
-      {"calibrate_angles", "1: scale the EP-Plane's angle variances by their error against the Pro-Plane along the trajectory; 0: kappa only",
-       [](P& p, const std::string& v) { p.calibrate_angles = parseSwitch("calibrate_angles", v); },
-       [](const P& p) { return std::string(p.calibrate_angles ? "1" : "0"); }},
+      toggle("calibrate_angles", "1: scale the EP-Plane's angle variances by their error against the Pro-Plane along the trajectory; 0: kappa only",
+             [](auto& p) -> auto& { return p.calibrate_angles; }),
+      toggle("depth_trend", "1: the vegetation depth GP rides on a line in the Surf-Plane's point count, fitted along the trajectory; 0: on a constant (the paper)",
+             [](auto& p) -> auto& { return p.depth_trend; }),
       {"seed", "seed of the RANSAC and of the GP restarts",
        [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
        [](const P& p) { return std::to_string(p.surf.seed); }},

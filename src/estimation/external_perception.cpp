@@ -47,26 +47,71 @@ AngleVarianceScale measureAngleVarianceScale(const std::vector<SurfPlane>& surf,
   return {roll.factor(), pitch.factor(), contacts};
 }
 
-VegetationDepth::VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth,
-                                 const Eigen::VectorXd& noise, const GpFitOptions& fit,
-                                 const GpHyperparameters* warm_start, AngleVarianceScale angle_scale)
-    : inputs_(inputs), depth_(depth), noise_(noise), angle_scale_(angle_scale) {
-  if (inputs.rows() != depth.size() || depth.size() != noise.size() || (inputs.rows() > 0 && inputs.cols() != 2))
-    throw InputError("vegetation depth: inputs (" + std::to_string(inputs.rows()) + "x" +
-                     std::to_string(inputs.cols()) + "), depths (" + std::to_string(depth.size()) +
-                     ") and noise (" + std::to_string(noise.size()) + ") do not match");
-  if (depth.size() > 0) fit_.emplace(fitHeteroscedasticGp(inputs, depth, noise, fit, warm_start));
+double DepthTrend::variance(double feature) const {
+  if (contacts == 0) return 0.0;
+  const Eigen::Vector2d a(1.0, feature);
+  return residual_variance * a.dot(unscaled_covariance * a);
 }
 
-std::pair<double, double> VegetationDepth::predict(double x, double y) const {
+DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& depth, std::size_t min_contacts,
+                         double min_t) {
+  if (feature.size() != depth.size())
+    throw InputError("depth trend: " + std::to_string(feature.size()) + " feature values but " +
+                     std::to_string(depth.size()) + " depths");
+  const auto n = static_cast<std::size_t>(depth.size());
+  if (n < std::max<std::size_t>(min_contacts, 3)) return {};
+  // Centred for conditioning (K is in the hundreds): H = c0 + c1 (φ − φ̄).
+  const double mean_feature = feature.mean();
+  const Eigen::VectorXd centred = feature.array() - mean_feature;
+  const double spread = centred.squaredNorm();
+  if (!(spread > 1e-12 * std::max(1.0, mean_feature * mean_feature) * static_cast<double>(n))) return {};
+  DepthTrend t;
+  const double c0 = depth.mean();
+  const double c1 = centred.dot(depth) / spread;
+  t.slope = c1;
+  t.intercept = c0 - c1 * mean_feature;
+  const Eigen::VectorXd residual = depth.array() - c0 - c1 * centred.array();
+  t.residual_variance = residual.squaredNorm() / static_cast<double>(n - 2);
+  if (!(std::abs(c1) >= min_t * std::sqrt(t.residual_variance / spread))) return {};  // |t| below min_t
+  // (AᵀA)⁻¹ for A = [1 φ]: from the centred form, var(c0) = 1/n, var(c1) = 1/spread.
+  const double nn = static_cast<double>(n);
+  t.unscaled_covariance << 1.0 / nn + mean_feature * mean_feature / spread, -mean_feature / spread,
+      -mean_feature / spread, 1.0 / spread;
+  t.contacts = n;
+  return t;
+}
+
+VegetationDepth::VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth,
+                                 const Eigen::VectorXd& noise, const GpFitOptions& fit,
+                                 const GpHyperparameters* warm_start, AngleVarianceScale angle_scale,
+                                 const Eigen::VectorXd& features)
+    : inputs_(inputs), depth_(depth), noise_(noise), features_(features), angle_scale_(angle_scale) {
+  if (inputs.rows() != depth.size() || depth.size() != noise.size() || (inputs.rows() > 0 && inputs.cols() != 2) ||
+      (features.size() != 0 && features.size() != depth.size()))
+    throw InputError("vegetation depth: inputs (" + std::to_string(inputs.rows()) + "x" +
+                     std::to_string(inputs.cols()) + "), depths (" + std::to_string(depth.size()) + "), noise (" +
+                     std::to_string(noise.size()) + ") and features (" + std::to_string(features.size()) +
+                     ") do not match");
+  if (!features.allFinite()) throw InputError("vegetation depth: a feature value is not finite");
+  if (features.size() > 0) trend_ = fitDepthTrend(features, depth);
+  if (depth.size() > 0) fit_.emplace(fitHeteroscedasticGp(inputs, gpTargets(), noise, fit, warm_start));
+}
+
+Eigen::VectorXd VegetationDepth::gpTargets() const {
+  Eigen::VectorXd targets = depth_;
+  for (Eigen::Index i = 0; i < features_.size(); ++i) targets(i) -= trend_.mean(features_(i));
+  return targets;
+}
+
+std::pair<double, double> VegetationDepth::predict(double x, double y, double feature) const {
   if (!fit_) return {0.0, std::numeric_limits<double>::infinity()};
   Eigen::Matrix<double, 1, 1> mean, variance;
   fit_->model.predict(Eigen::Vector2d(x, y), mean, variance);
-  return {mean(0), variance(0)};
+  return {mean(0) + trend_.mean(feature), variance(0) + trend_.variance(feature)};
 }
 
 PlaneEstimate VegetationDepth::epPlane(const SurfPlane& surf) const {
-  const auto [h, var_h] = predict(surf.center.x(), surf.center.y());
+  const auto [h, var_h] = predict(surf.center.x(), surf.center.y(), static_cast<double>(surf.points));
   PlaneEstimate ep{surf.z() - h, surf.roll, surf.pitch, var_h + surf.var_z, surf.var_roll, surf.var_pitch};
   ep.var_roll *= angle_scale_.roll;
   ep.var_pitch *= angle_scale_.pitch;

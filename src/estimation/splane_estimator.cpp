@@ -48,13 +48,14 @@ SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const
 SPlaneEstimator::~SPlaneEstimator() = default;
 
 // H_i = z_Surf,i − z_Pro,i at every training contact that has a Surf-Plane, with
-// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i; and, with calibrate_angles, how much the Surf-Plane's
+// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i and, with depth_trend, the Surf-Plane's K_i; and, with
+// calibrate_angles, how much the Surf-Plane's
 // angle variances understate its error against the Pro-Plane there.
 void SPlaneEstimator::fitDepth() {
   const Eigen::MatrixXd xy = pro_->trainingInputs();
   const Eigen::MatrixXd y = pro_->trainingOutputs();
   Eigen::MatrixXd inputs(xy.rows(), 2);
-  Eigen::VectorXd depth(xy.rows()), noise(xy.rows());
+  Eigen::VectorXd depth(xy.rows()), noise(xy.rows()), points(xy.rows());
   std::vector<SurfPlane> surfs;
   std::vector<PlaneEstimate> pros;
   Eigen::Index n = 0;
@@ -65,6 +66,7 @@ void SPlaneEstimator::fitDepth() {
     inputs.row(n) = xy.row(i);
     depth(n) = surf.z() - y(i, 0);
     noise(n) = params_.pose_variance_z + surf.var_z;
+    points(n) = static_cast<double>(surf.points);
     ++n;
     if (!params_.calibrate_angles) continue;  // the Pro-Plane predictions serve only that
     surfs.push_back(surf);
@@ -75,7 +77,7 @@ void SPlaneEstimator::fitDepth() {
   std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
   depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr,
-                 angle_scale);
+                 angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd());
 }
 
 void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {

@@ -1,7 +1,7 @@
 // The estimator against the scene generator's truth, one seed a preset (docs/accuracy.md
-// has five). The obstacle targets of issue 5 hold and are asserted as such; the height and
-// roll/pitch RMSE targets (3 cm, 2°) are not met on every preset yet (docs/accuracy.md says
-// why), so these assertions are regression bounds at the measured level, not the targets.
+// has five). The obstacle and height targets of issue 5 hold and are asserted as such; the
+// roll/pitch RMSE target (2°) is not met (docs/accuracy.md says why), so the angle
+// assertions are regression bounds at the measured level, not the target.
 #include "accuracy_study.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace {
 
 class AccuracyOnPreset : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(AccuracyOnPreset, ObstaclesAndRegressionBounds) {
+TEST_P(AccuracyOnPreset, ObstacleAndHeightTargetsAngleBounds) {
   const SceneAccuracy a = runScene(GetParam(), 1, EstimatorParameters{});
   ASSERT_GT(a.pe_far.points, 100u);
   ASSERT_GT(a.trunk_queries, 0u);
@@ -21,22 +21,42 @@ TEST_P(AccuracyOnPreset, ObstaclesAndRegressionBounds) {
   EXPECT_EQ(a.grass_flagged, 0u) << "of " << a.grass_queries;
   EXPECT_LT(a.pe_far.rmse_z, a.pf_far.rmse_z) << "the fusion beats the surface under vegetation";
   EXPECT_LT(a.pe_far.rmse_z, a.pro_far.rmse_z) << "the fusion beats proprioception away from the drive";
-  EXPECT_LE(a.pe_far.rmse_z, 0.08);
+  EXPECT_LE(a.pe_far.rmse_z, 0.03);
+  EXPECT_LE(3.0 * a.pe_far.rmse_z, a.pf_far.rmse_z);
+  EXPECT_LE(a.pe_near.rmse_z, a.pro_near.rmse_z) << "near the drive no worse than proprioception";
   EXPECT_LE(a.pe_far.rmse_roll, 10.0 * M_PI / 180);
   EXPECT_LE(a.pe_far.rmse_pitch, 10.0 * M_PI / 180);
 }
 
-// calibrate_angles against the truth: the fused angles away from the drive get closer to
-// the true ground's (roll and pitch squared errors summed).
+// Seed 1 of the preset with the default parameters and with one switch flipped.
+struct Flipped {
+  SceneAccuracy defaults, flipped;
+};
+
+Flipped withAndWithout(const char* preset, bool EstimatorParameters::*flag) {
+  EstimatorParameters changed;
+  changed.*flag = !(changed.*flag);
+  Flipped f{runScene(preset, 1, EstimatorParameters{}), runScene(preset, 1, changed)};
+  EXPECT_EQ(f.defaults.pe_far.points, f.flipped.pe_far.points);
+  return f;
+}
+
+// depth_trend (on by default) against the truth: far from the drive the depth's constant
+// mean knows nothing of the vegetation there; the line in the point count does.
+TEST_P(AccuracyOnPreset, DepthTrendLowersTheHeightError) {
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::depth_trend);
+  EXPECT_LT(f.defaults.pe_far.rmse_z, f.flipped.pe_far.rmse_z);
+  EXPECT_LT(f.defaults.pe_near.rmse_z, f.flipped.pe_near.rmse_z);
+}
+
+// calibrate_angles (off by default) against the truth: the fused angles away from the drive
+// get closer to the true ground's (roll and pitch squared errors summed).
 TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
-  EstimatorParameters calibrated;
-  calibrated.calibrate_angles = true;
-  const SceneAccuracy plain = runScene(GetParam(), 1, EstimatorParameters{});
-  const SceneAccuracy a = runScene(GetParam(), 1, calibrated);
-  ASSERT_EQ(a.pe_far.points, plain.pe_far.points);
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::calibrate_angles);
   const auto sq = [](double v) { return v * v; };
-  EXPECT_LT(sq(a.pe_far.rmse_roll) + sq(a.pe_far.rmse_pitch), sq(plain.pe_far.rmse_roll) + sq(plain.pe_far.rmse_pitch));
-  EXPECT_EQ(a.pe_far.rmse_z, plain.pe_far.rmse_z) << "heights are fused independently of the angles";
+  EXPECT_LT(sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch),
+            sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch));
+  EXPECT_EQ(f.flipped.pe_far.rmse_z, f.defaults.pe_far.rmse_z) << "heights are fused independently of the angles";
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, AccuracyOnPreset, ::testing::Values("hillside", "garden", "park"));

@@ -13,6 +13,13 @@
 namespace pe_rrtstar {
 namespace {
 
+std::string readText(const std::string& file) {
+  std::ifstream in(file);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
 const std::string kPerrt = PERRT_EXECUTABLE;
 
 test::CommandResult perrt(const std::string& args) { return test::runCommand("'" + kPerrt + "' " + args); }
@@ -55,6 +62,12 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
   // calibrate_angles is off by default: the factors are neutral and measured on nothing.
   EXPECT_EQ(j["depth"]["angle_variance_scale"]["roll"].get<double>(), 1.0);
   EXPECT_EQ(j["depth"]["angle_variance_scale"]["contacts"].get<int>(), 0);
+  // depth_trend is on by default: the line and the point count of every contact.
+  const auto& trend = j["depth"]["trend"];
+  ASSERT_TRUE(trend.is_object()) << j["depth"].dump();
+  for (const char* k : {"intercept", "slope", "residual_variance", "unscaled_covariance", "contacts", "K"})
+    EXPECT_TRUE(trend.contains(k)) << k;
+  EXPECT_EQ(trend["K"].size(), j["depth"]["Y"].size());
   const auto on = perrt("estimate " + inputs() + " --set estimator.calibrate_angles=1 --out '" + path("e1.csv") +
                         "' --hyper-out '" + path("h1.json") + "'");
   ASSERT_EQ(on.exit_code, 0) << on.err;
@@ -63,6 +76,16 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
   EXPECT_GE(scale["roll"].get<double>(), 1.0);
   EXPECT_GE(scale["pitch"].get<double>(), 1.0);
   EXPECT_EQ(scale["contacts"].get<std::size_t>(), j["depth"]["Y"].size());
+  ASSERT_NE(readText(path("e1.csv")), readText(path("e.csv"))) << "the switch shows in E.csv";
+  // The bare form of issue 5 (NAME=VALUE) is the estimator's parameter: the same output.
+  const auto bare = perrt("estimate " + inputs() + " --set calibrate_angles=1 --out '" + path("e2.csv") + "'");
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_EQ(readText(path("e2.csv")), readText(path("e1.csv")));
+  const auto flat = perrt("estimate " + inputs() + " --set depth_trend=0 --out '" + path("e3.csv") +
+                          "' --hyper-out '" + path("h3.json") + "'");
+  ASSERT_EQ(flat.exit_code, 0) << flat.err;
+  std::ifstream h3(path("h3.json"));
+  EXPECT_TRUE(nlohmann::json::parse(h3)["depth"]["trend"].is_null());
 }
 
 // H.json is enough to recompute the predictions: in pro mode E.csv's z and var_z are the
@@ -112,20 +135,20 @@ TEST_F(PerrtEstimate, HyperparametersRecomputeTheProPrediction) {
 }
 
 TEST_F(PerrtEstimate, BadArgumentsAreClearErrors) {
-  auto r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --mode magic");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("unknown estimator mode 'magic'"), std::string::npos) << r.err;
-  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.plane_radius=-1");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("radius"), std::string::npos) << r.err;
-  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.alpha_slope=0.9");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("sum to 1"), std::string::npos) << r.err;
-  r = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' --set estimator.nonsense=1");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--set: estimator.nonsense"), std::string::npos) << r.err;
+  // Each bad option on an otherwise good command: exit 1 and a message containing `text`.
+  const auto fails_with = [&](const std::string& option, const std::string& text) {
+    const auto result = perrt("estimate " + inputs() + " --out '" + path("x.csv") + "' " + option);
+    EXPECT_EQ(result.exit_code, 1) << option;
+    EXPECT_NE(result.err.find(text), std::string::npos) << option << ": " << result.err;
+  };
+  fails_with("--mode magic", "unknown estimator mode 'magic'");
+  fails_with("--set estimator.plane_radius=-1", "radius");
+  fails_with("--set estimator.alpha_slope=0.9", "sum to 1");
+  fails_with("--set estimator.nonsense=1", "--set: estimator.nonsense");
+  fails_with("--set plane_radius=-0.5", "radius");
+  fails_with("--set =1", "expected section.key=value");
   test::writeText(path("bad.csv"), "x,y\n1,2\n3,oops\n");
-  r = perrt("estimate --map '" + path("s/map.pcd") + "' --trajectory '" + path("s/trajectory.tum") + "' --queries '" +
+  auto r = perrt("estimate --map '" + path("s/map.pcd") + "' --trajectory '" + path("s/trajectory.tum") + "' --queries '" +
             path("bad.csv") + "' --out '" + path("x.csv") + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(path("bad.csv")), std::string::npos) << r.err;

@@ -35,9 +35,16 @@ struct EstimatorParameters {
   /// pe mode: scale the EP-Plane's roll/pitch variances by how much the Surf-Plane's
   /// understate its angle error against the Pro-Plane along the trajectory
   /// (AngleVarianceScale). Off by default (the paper's κ-times-residual variances): it
-  /// lowers the angle error (docs/accuracy.md) but changes the planner's paths, and one
-  /// scene test then crosses a bush (docs/accuracy.md says which).
+  /// lowers the angle RMSE (docs/accuracy.md), but far from the drive it hands the angles
+  /// to the Pro-Plane, which smooths steep mounds away: planner paths then cross true
+  /// slopes of 35–41° (docs/accuracy.md, "Calibrated angle variances").
   bool calibrate_angles = false;
+  /// pe mode: the vegetation-depth GP models the depth around a straight line in the
+  /// Surf-Plane's point count K (DepthTrend), fitted on the trajectory's contacts, instead
+  /// of around a constant. Vegetation returns the LiDAR at several depths, so K grows with
+  /// its height; along the drive the line learns by how much. Far from the drive the
+  /// constant mean knows nothing of the local vegetation (docs/accuracy.md).
+  bool depth_trend = true;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing

@@ -32,26 +32,55 @@ struct AngleVarianceScale {
 AngleVarianceScale measureAngleVarianceScale(const std::vector<SurfPlane>& surf, const std::vector<PlaneEstimate>& pro,
                                              std::size_t min_contacts = 10);
 
+/// The vegetation depth as a straight line in a local map feature φ, fitted by least
+/// squares along the trajectory: H ≈ intercept + slope·φ. The feature is the Surf-Plane's
+/// point count K: vegetation returns the LiDAR at several depths, so a disc under taller
+/// vegetation holds more points than one on bare ground. What the line does not explain is
+/// left to the GP; where φ says nothing about H the slope comes out near 0.
+struct DepthTrend {
+  double intercept = 0.0;          ///< m.
+  double slope = 0.0;              ///< m per unit of φ.
+  double residual_variance = 0.0;  ///< σ²_r of the fit's residuals, m².
+  Eigen::Matrix2d unscaled_covariance = Eigen::Matrix2d::Zero();  ///< (AᵀA)⁻¹, A = [1 φ_i].
+  std::size_t contacts = 0;        ///< 0: no trend (mean and variance 0).
+
+  double mean(double feature) const { return intercept + slope * feature; }
+  /// Variance of mean(feature) from the fitted coefficients' uncertainty,
+  /// σ²_r·[1 φ](AᵀA)⁻¹[1 φ]ᵀ, m²: grows as φ leaves what the trajectory saw.
+  double variance(double feature) const;
+};
+
+/// DepthTrend of `depth` (m) in `feature`; none (contacts 0) with fewer than `min_contacts`
+/// contacts, a feature without spread, or a slope within `min_t` standard errors of 0 (the
+/// feature does not tell the depth there: a line fitted to noise would be extrapolated far
+/// from the drive). \throws InputError if the sizes differ.
+DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& depth,
+                         std::size_t min_contacts = 10, double min_t = 3.0);
+
 /// The depth of the vegetation (Surf-Plane height minus ground-contact height) at the
 /// trajectory's contacts, H_i = z_Surf,i − z_Pro,i with noise σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i,
-/// regressed by a heteroscedastic univariate GP. Without any contact under a Surf-Plane
-/// there is nothing to learn: the depth is then unknown (infinite variance).
+/// regressed by a heteroscedastic univariate GP, optionally on top of a DepthTrend in the
+/// Surf-Plane's point count (the GP then models H_i − trend(K_i)). Without any contact
+/// under a Surf-Plane there is nothing to learn: the depth is then unknown (infinite
+/// variance).
 class VegetationDepth {
  public:
   /// Training contacts (n×2, input frame), their depths (n, m) and noise (n, m²); n may be 0.
   /// `warm_start` seeds the fit (e.g. the previous one's hyperparameters).
-  /// \throws InputError on mismatched sizes or non-finite values.
   /// `angle_scale` multiplies the Surf-Plane's roll and pitch variances in the EP-Plane.
+  /// `features` (n, the Surf-Plane point counts K_i, or empty for no trend) are fitted a
+  /// DepthTrend. \throws InputError on mismatched sizes or non-finite values.
   VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth, const Eigen::VectorXd& noise,
                   const GpFitOptions& fit, const GpHyperparameters* warm_start = nullptr,
-                  AngleVarianceScale angle_scale = {});
+                  AngleVarianceScale angle_scale = {}, const Eigen::VectorXd& features = {});
 
-  /// Ĥ(x, y) and its latent variance σ²_H,* (infinite without training data), m and m².
-  std::pair<double, double> predict(double x, double y) const;
+  /// Ĥ(x, y) at feature value φ and its latent variance σ²_H,* (the GP's plus the trend's;
+  /// infinite without training data), m and m².
+  std::pair<double, double> predict(double x, double y, double feature) const;
 
-  /// The EP-Plane under `surf`: z = z_Surf − Ĥ, σ²_z = σ²_H,* + σ²_Surf,z; roll and pitch
-  /// are the Surf-Plane's (the vegetation is taken as uniform), their variances the
-  /// Surf-Plane's times angleScale().
+  /// The EP-Plane under `surf`: z = z_Surf − Ĥ (at φ = surf.points), σ²_z = σ²_H,* +
+  /// σ²_Surf,z; roll and pitch are the Surf-Plane's (the vegetation is taken as uniform),
+  /// their variances the Surf-Plane's times angleScale().
   PlaneEstimate epPlane(const SurfPlane& surf) const;
 
   bool trained() const { return fit_.has_value(); }
@@ -60,11 +89,17 @@ class VegetationDepth {
   const Eigen::VectorXd& depth() const { return depth_; }
   const Eigen::VectorXd& noise() const { return noise_; }
   const AngleVarianceScale& angleScale() const { return angle_scale_; }
+  const DepthTrend& trend() const { return trend_; }
+  const Eigen::VectorXd& features() const { return features_; }  ///< Empty without a trend.
+  /// What the GP was fitted on: depth_i − trend().mean(K_i) (the depths without a trend), m.
+  Eigen::VectorXd gpTargets() const;
 
  private:
   Eigen::MatrixXd inputs_;
   Eigen::VectorXd depth_;
   Eigen::VectorXd noise_;
+  Eigen::VectorXd features_;
+  DepthTrend trend_;
   std::optional<GpFitResult> fit_;
   AngleVarianceScale angle_scale_;
 };
