@@ -10,6 +10,8 @@
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_problem.h"
+#include "pe_rrtstar/scene/ground_truth.h"
+#include "pe_rrtstar/scene/obstacle.h"
 #include "pe_rrtstar/scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +24,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -145,11 +148,25 @@ class ScenePlanning : public ::testing::Test {
 // (the slope limit); the true slope crossed stays within kSlopeMargin of s_crit: a guard
 // against losing the limit (without it the park's 44–47° mounds were crossed), with room
 // for a plane fitted over a 0.15 m disc against the pointwise truth (worst measured excess
-// 1.3° in about 100 runs, docs/benchmarks.md). A clearance of at least the robot radius
-// (0.3 m) does not hold in every run (measured): the planner's body is a 0.6 × 0.4 m box,
-// 0.2 m to its side, and a rock's rim lower than h_crit is passable to it like vegetation;
-// it is counted by the kind of obstacle and printed, not asserted.
+// 1.3° in about 100 runs, docs/benchmarks.md). Trunks stay at least kTrunkClearance from
+// the path: the body box is padded to a 0.3 m half-width (the robot radius) across its
+// heading, less what its tilt on a slope up to s_crit takes from that horizontally
+// (0.3·(1 − cos 30°) = 0.04 m) and a centimetre of the trunk returns' range noise. A rock's
+// rim lower than h_crit is passable to the body like vegetation, so for rocks the robot
+// radius does not hold in every run (measured): that is counted and printed.
 constexpr double kSlopeMargin = 5.0 * M_PI / 180.0;
+constexpr double kTrunkClearance = 0.25;
+
+// Smallest 2D clearance of the path to the surface of any tree (m; +inf without trees).
+double treeClearance(const pe_rrtstar::GroundTruth& truth, const std::vector<Eigen::Vector2d>& path) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : truth.obstacles()) {
+    if (o.kind != "tree") continue;
+    for (std::size_t i = 1; i < path.size(); ++i)
+      best = std::min(best, pe_rrtstar::segmentClearance(o, path[i - 1], path[i]));
+  }
+  return best;
+}
 
 void expectSafePeRuns(const std::string& preset, const std::vector<std::uint64_t>& seeds) {
   const pe_rrtstar::TraversabilityModel limits;
@@ -163,6 +180,9 @@ void expectSafePeRuns(const std::string& preset, const std::vector<std::uint64_t
     EXPECT_TRUE(r.exact);
     ASSERT_FALSE(r.path.empty());
     EXPECT_GT(r.metrics.min_clearance, 0.0) << "the path enters obstacle " << r.metrics.nearest_obstacle;
+    const double trunks = treeClearance(*s.truth, r.path);
+    std::cout << "    clearance to the nearest trunk " << trunks << " m\n";
+    EXPECT_GE(trunks, kTrunkClearance);
     EXPECT_LE(r.metrics.max_vegetation, limits.h_crit);
     EXPECT_LE(r.metrics.max_slope, limits.s_crit + kSlopeMargin);
     const pe_rrtstar::SPlaneEstimator pe(s.map, s.scene.trajectory, parametersOf(s, pe_rrtstar::EstimatorMode::kPe));
