@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/perrtstar.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -26,14 +27,6 @@ void setXY(ompl::base::State* state, const Eigen::Vector2d& p) {
   auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
   s->values[0] = p.x();
   s->values[1] = p.y();
-}
-
-/// 2D distance in metres from point c to the segment a-b.
-double segmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - c).norm();
 }
 
 }  // namespace
@@ -362,7 +355,7 @@ std::vector<PERRTstar::Motion*> PERRTstar::motionsThroughInflation(const Eigen::
     const Eigen::Vector2d to = xy(m->state);
     // No pruning moves a start out of the disc, so its edges are judged by their end only.
     const bool from_inside_start = isStartMotion(m->parent) && (from - centre).norm() <= inflation_radius_;
-    const double distance = from_inside_start ? (to - centre).norm() : segmentDistance(from, to, centre);
+    const double distance = from_inside_start ? (to - centre).norm() : distanceToSegment(centre, from, to);
     if (distance <= inflation_radius_) hit.push_back(m);
   }
   return hit;

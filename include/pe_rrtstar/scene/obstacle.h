@@ -2,6 +2,8 @@
 /// \file
 /// Rigid, impassable obstacles of a scene (tree trunks, rocks) and the 2D clearance to them.
 
+#include "pe_rrtstar/common/geometry.h"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -30,12 +32,7 @@ inline double clearance(const Obstacle& o, const Eigen::Vector2d& p) {
 
 /// Smallest 2D clearance of the segment a–b to the obstacle's surface (exact, not sampled).
 inline double segmentClearance(const Obstacle& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d c(o.x, o.y);
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double t = len2 > 0.0 ? (c - a).dot(ab) / len2 : 0.0;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return (a + t * ab - c).norm() - o.radius;
+  return distanceToSegment(Eigen::Vector2d(o.x, o.y), a, b) - o.radius;
 }
 
 /// Smallest clearance of p to any obstacle (+infinity if there are none); `nearest` gets
