@@ -78,8 +78,7 @@ void clearanceOf(const GroundTruth& truth, const std::vector<Eigen::Vector2d>& p
   m.nearest_obstacle = -1;
   const auto& obstacles = truth.obstacles();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    double c = clearance(obstacles[k], path.front());
-    for (std::size_t i = 1; i < path.size(); ++i) c = std::min(c, segmentClearance(obstacles[k], path[i - 1], path[i]));
+    const double c = pathClearance(obstacles[k], path);
     if (c < m.min_clearance) {
       m.min_clearance = c;
       m.nearest_obstacle = static_cast<int>(k);

@@ -160,11 +160,8 @@ constexpr double kTrunkClearance = 0.25;
 // Smallest 2D clearance of the path to the surface of any tree (m; +inf without trees).
 double treeClearance(const pe_rrtstar::GroundTruth& truth, const std::vector<Eigen::Vector2d>& path) {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& o : truth.obstacles()) {
-    if (o.kind != "tree") continue;
-    for (std::size_t i = 1; i < path.size(); ++i)
-      best = std::min(best, pe_rrtstar::segmentClearance(o, path[i - 1], path[i]));
-  }
+  for (const auto& o : truth.obstacles())
+    if (o.kind == "tree") best = std::min(best, pe_rrtstar::pathClearance(o, path));
   return best;
 }
 

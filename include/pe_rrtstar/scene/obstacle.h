@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -33,6 +34,15 @@ inline double clearance(const Obstacle& o, const Eigen::Vector2d& p) {
 /// Smallest 2D clearance of the segment a–b to the obstacle's surface (exact, not sampled).
 inline double segmentClearance(const Obstacle& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return distanceToSegment(Eigen::Vector2d(o.x, o.y), a, b) - o.radius;
+}
+
+/// Smallest 2D clearance of the polyline `path` (its points and the segments between them)
+/// to the obstacle's surface; +inf for an empty path.
+inline double pathClearance(const Obstacle& o, const std::vector<Eigen::Vector2d>& path) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  double c = clearance(o, path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) c = std::min(c, segmentClearance(o, path[i - 1], path[i]));
+  return c;
 }
 
 /// Smallest clearance of p to any obstacle (+infinity if there are none); `nearest` gets
