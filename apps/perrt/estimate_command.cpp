@@ -105,15 +105,6 @@ nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
   return out;
 }
 
-// `perrt estimate` reads only [estimator]: a bare NAME=VALUE (no section before the '=')
-// is estimator.NAME=VALUE, the form issue 5's command line uses.
-std::string estimatorAssignment(const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  const auto dot = assignment.find('.');
-  const bool bare = eq != std::string::npos && eq > 0 && (dot == std::string::npos || dot > eq);
-  return bare ? "estimator." + assignment : assignment;
-}
-
 }  // namespace
 
 int runEstimate(const std::vector<std::string>& args) {
@@ -136,7 +127,8 @@ int runEstimate(const std::vector<std::string>& args) {
     return kOk;
 
   pe_rrtstar::IniFile config = config_path.empty() ? pe_rrtstar::IniFile() : pe_rrtstar::IniFile::read(config_path);
-  for (const auto& s : sets) config.override(estimatorAssignment(s));
+  // `perrt estimate` reads only [estimator]: a bare NAME=VALUE is estimator.NAME=VALUE.
+  for (const auto& s : sets) config.override(s, "estimator");
   if (!mode.empty()) config.override("estimator.mode=" + mode);
   pe_rrtstar::EstimatorParameters params;
   pe_rrtstar::applyEstimatorConfig(config, params);

@@ -58,9 +58,11 @@ IniFile IniFile::parse(std::istream& in, const std::string& source) {
   return file;
 }
 
-void IniFile::override(const std::string& assignment) {
+void IniFile::override(const std::string& assignment, const std::string& default_section) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
+  const bool bare = eq != std::string::npos && eq > 0 && (dot == std::string::npos || dot > eq);
+  if (bare && !default_section.empty()) return override(default_section + "." + assignment);
   if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
     throw InputError("--set '" + assignment + "': expected section.key=value (e.g. estimator.base_height=0.2)");
   const std::string section = trimmed(assignment.substr(0, dot));

@@ -54,6 +54,16 @@ TEST(IniFile, OverridesReplaceOrAdd) {
   EXPECT_THROW(f.override(".x=1"), InputError);
 }
 
+TEST(IniFile, ABareOverrideTakesTheDefaultSection) {
+  IniFile f = parse("[estimator]\nbase_height = 0.15\n");
+  f.override("base_height=0.25", "estimator");  // the value's dot is not a section's
+  f.override("problem.threshold=0.5", "estimator");  // an explicit section still wins
+  EXPECT_EQ(f.find("estimator", "base_height")->value, "0.25");
+  EXPECT_EQ(f.find("problem", "threshold")->value, "0.5");
+  EXPECT_THROW(f.override("=1", "estimator"), InputError);
+  EXPECT_THROW(f.override("base_height", "estimator"), InputError);
+}
+
 TEST(IniFile, MissingFileIsAClearError) {
   try {
     IniFile::read("/nonexistent/x.cfg");

@@ -33,8 +33,9 @@ class IniFile {
   static IniFile parse(std::istream& in, const std::string& source);
 
   /// Applies "section.key=value" (the key itself may contain dots: the section is the part
-  /// before the first dot). \throws InputError if malformed.
-  void override(const std::string& assignment);
+  /// before the first dot). With a `default_section`, a bare "key=value" (no dot before
+  /// the '=') is "default_section.key=value". \throws InputError if malformed.
+  void override(const std::string& assignment, const std::string& default_section = "");
 
   const std::vector<IniEntry>& entries() const { return entries_; }
   /// The entry, or nullptr.
