@@ -23,6 +23,8 @@
 // The best cost is read between iterations (through the termination condition, at most
 // every 0.2 ms), so times are exact to that and add no thread. Medians are printed.
 
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/config/ini_file.h"
 #include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/ompl/path_cost.h"
@@ -67,14 +69,14 @@ struct Options {
   bool compare = true;
   std::uint64_t planner_seed = 1;
   unsigned iterations = 0;  ///< > 0: part 1 stops after this many iterations and prints CPU time
-  std::vector<std::pair<std::string, std::string>> pe_params;  ///< set on every PE-RRT* by name
+  std::vector<pe_rrtstar::IniEntry> pe_params;  ///< set on every PE-RRT* by name
   bool trace = false;  ///< part 1 also prints every best-cost change (time, cost)
   double padding = pe_rrtstar::RobotConfig{}.padding;  ///< the body's safety margin (m)
 };
 
-// "a=1,b=2" -> {{a, 1}, {b, 2}}; exits with a message on an entry without '='.
-std::vector<std::pair<std::string, std::string>> parseParams(const std::string& text) {
-  std::vector<std::pair<std::string, std::string>> out;
+// "a=1,b=2" -> planner entries a = 1 and b = 2; exits with a message on an entry without '='.
+std::vector<pe_rrtstar::IniEntry> parseParams(const std::string& text) {
+  std::vector<pe_rrtstar::IniEntry> out;
   std::istringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
     const std::size_t eq = item.find('=');
@@ -82,7 +84,7 @@ std::vector<std::pair<std::string, std::string>> parseParams(const std::string& 
       std::cerr << "bench_planner: --params entry '" << item << "' is not NAME=VALUE\n";
       std::exit(2);
     }
-    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    out.push_back({"planner", item.substr(0, eq), item.substr(eq + 1), "--params"});
   }
   return out;
 }
@@ -144,16 +146,6 @@ struct Problem {
   ob::PlannerPtr planner;
 };
 
-// Sets each (name, value) through the planner's ParamSet; exits naming a rejected one.
-void setParameters(ob::Planner& planner, const std::vector<std::pair<std::string, std::string>>& params) {
-  for (const auto& [name, value] : params) {
-    if (!planner.params().setParam(name, value)) {
-      std::cerr << "bench_planner: " << planner.getName() << " rejects parameter " << name << " = " << value << "\n";
-      std::exit(2);
-    }
-  }
-}
-
 Problem makeProblem(const SceneInputs& in, const std::string& planner_name, const Options& o) {
   Problem p;
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
@@ -164,7 +156,7 @@ Problem makeProblem(const SceneInputs& in, const std::string& planner_name, cons
   p.si = problem.si;
   p.pdef = problem.pdef;
   p.planner = pl::allocatePlanner(planner_name, p.si, problem.planner_context);
-  if (planner_name == "PERRTstar") setParameters(*p.planner, o.pe_params);
+  if (planner_name == "PERRTstar") pl::setPlannerParameters(*p.planner, o.pe_params);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();
   return p;
@@ -291,7 +283,7 @@ void runCompare(const SceneInputs& in, const Options& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const Options o = parseOptions(argc, argv);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(o.planner_seed);  // once: OMPL ignores later calls; runs follow one sequence
@@ -304,4 +296,7 @@ int main(int argc, char** argv) {
   if (o.runs > 0 && o.time > 0) runAlone(in, o);
   if (o.compare && o.runs > 0) runCompare(in, o);
   return 0;
+} catch (const pe_rrtstar::InputError& e) {  // e.g. a --params entry the planner rejects
+  std::cerr << "bench_planner: " << e.what() << "\n";
+  return 2;
 }

@@ -36,30 +36,6 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> planningBounds(const pe_rrtstar::Pla
   return {lo, hi};  // makeTerrainProblem rejects a box without area, naming the file
 }
 
-void setPlannerParameters(ompl::base::Planner& planner, const std::vector<pe_rrtstar::IniEntry>& entries) {
-  auto& params = planner.params();
-  for (const auto& e : entries) {
-    if (!params.hasParam(e.key)) {
-      std::vector<std::string> names;
-      params.getParamNames(names);
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      pe_rrtstar::throwEntryError(e, "unknown parameter of planner '" + planner.getName() + "' (known: " + known + ")");
-    }
-    bool accepted = false;
-    try {
-      accepted = params.setParam(e.key, e.value);
-    } catch (const InputError& error) {  // a checking setter: its message names the limits
-      pe_rrtstar::throwEntryError(e, error.what());
-    } catch (const std::runtime_error& error) {  // OMPL's parser: not a number it reads ("nan", "x")
-      pe_rrtstar::throwEntryError(e, "not a value planner '" + planner.getName() + "' reads (" + error.what() + ")");
-    }
-    if (!accepted)
-      pe_rrtstar::throwEntryError(e, "rejected by planner '" + planner.getName() + "' (range " +
-                                         params[e.key].getRangeSuggestion() + ")");
-  }
-}
-
 }  // namespace
 
 pe_rrtstar::EstimatorMode modeOfPlanner(const std::string& planner) {
@@ -143,7 +119,7 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   p.si = problem.si;
   p.pdef = problem.pdef;
   p.planner = registry.allocate(planner_name, p.si, problem.planner_context);
-  setPlannerParameters(*p.planner, config.planner.parameters);
+  pe_rrtstar::ompl_layer::setPlannerParameters(*p.planner, config.planner.parameters);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();
   return p;

@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/planner_factory.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/config/ini_file.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/pf_rrtstar.h"
 #include "pe_rrtstar/ompl/pro_rrtstar.h"
@@ -10,6 +11,7 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include <stdexcept>
 #include <utility>
 
 namespace pe_rrtstar::ompl_layer {
@@ -66,6 +68,30 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base
     return planner;
   }
   throw InputError("unknown planner '" + name + "'; known planners: " + joined(knownPlannerNames()));
+}
+
+void setPlannerParameters(ompl::base::Planner& planner, const std::vector<IniEntry>& entries) {
+  auto& params = planner.params();
+  for (const auto& e : entries) {
+    if (!params.hasParam(e.key)) {
+      std::vector<std::string> names;
+      params.getParamNames(names);
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throwEntryError(e, "unknown parameter of planner '" + planner.getName() + "' (known: " + known + ")");
+    }
+    bool accepted = false;
+    try {
+      accepted = params.setParam(e.key, e.value);
+    } catch (const InputError& error) {  // a checking setter: its message names the limits
+      throwEntryError(e, error.what());
+    } catch (const std::runtime_error& error) {  // OMPL's parser: not a number it reads ("nan", "x")
+      throwEntryError(e, "not a value planner '" + planner.getName() + "' reads (" + error.what() + ")");
+    }
+    if (!accepted)
+      throwEntryError(e, "rejected by planner '" + planner.getName() + "' (range " +
+                                         params[e.key].getRangeSuggestion() + ")");
+  }
 }
 
 }  // namespace pe_rrtstar::ompl_layer

@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+namespace pe_rrtstar {
+struct IniEntry;
+}  // namespace pe_rrtstar
+
 namespace pe_rrtstar::ompl_layer {
 
 /// What a terrain planner needs beyond the SpaceInformation.
@@ -38,5 +42,11 @@ std::vector<std::string> knownPlannerNames();
 /// when a terrain planner's context has no estimator.
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
                                        const PlannerContext& context);
+
+/// Sets each entry's key to its value through the planner's ParamSet (its declared
+/// parameters, e.g. range, goal_bias). \throws InputError naming the entry's origin, key and
+/// value for an unknown name (listing the known ones), a value that does not parse, or one
+/// the planner rejects (with its range).
+void setPlannerParameters(ompl::base::Planner& planner, const std::vector<IniEntry>& entries);
 
 }  // namespace pe_rrtstar::ompl_layer
