@@ -90,7 +90,9 @@ class VegetationDepth {
   const Eigen::VectorXd& noise() const { return noise_; }
   const AngleVarianceScale& angleScale() const { return angle_scale_; }
   const DepthTrend& trend() const { return trend_; }
-  const Eigen::VectorXd& features() const { return features_; }  ///< Empty without a trend.
+  /// The point counts K_i given for the trend (empty when none were; kept when the line
+  /// failed its significance test and trend().contacts is 0).
+  const Eigen::VectorXd& features() const { return features_; }
   /// What the GP was fitted on: depth_i − trend().mean(K_i) (the depths without a trend), m.
   Eigen::VectorXd gpTargets() const;
 
