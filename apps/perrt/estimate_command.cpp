@@ -79,6 +79,13 @@ nlohmann::json trendJson(const pe_rrtstar::VegetationDepth& depth) {
           {"K", vectorJson(depth.features())}};
 }
 
+// The Surf-Plane's tilt in its density gradient (null without one): the EP-Plane's
+// gradient is the Surf-Plane's less slope·∇K.
+nlohmann::json tiltJson(const pe_rrtstar::TiltTrend& t) {
+  if (t.contacts == 0) return nullptr;
+  return {{"slope", t.slope}, {"slope_variance", t.slope_variance}, {"contacts", t.contacts}};
+}
+
 nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
   nlohmann::json out;
   const auto& pro = est.proprioception();
@@ -98,7 +105,8 @@ nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {
                     {"angle_variance_scale",
                      {{"roll", depth->angleScale().roll}, {"pitch", depth->angleScale().pitch},
                       {"contacts", depth->angleScale().contacts}}},
-                    {"trend", trendJson(*depth)}};
+                    {"trend", trendJson(*depth)},
+                    {"tilt_trend", tiltJson(depth->tiltTrend())}};
   } else {
     out["depth"] = nullptr;
   }

@@ -1,6 +1,7 @@
 #include "pe_rrtstar/estimation/external_perception.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/plane/orientation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,11 +82,36 @@ DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& 
   return t;
 }
 
+TiltTrend fitTiltTrend(const std::vector<Eigen::Vector2d>& density_gradient, const std::vector<Eigen::Vector2d>& tilt,
+                       std::size_t min_contacts, double min_t) {
+  if (density_gradient.size() != tilt.size())
+    throw InputError("tilt trend: " + std::to_string(density_gradient.size()) + " density gradients but " +
+                     std::to_string(tilt.size()) + " tilts");
+  double gg = 0.0, gt = 0.0, tt = 0.0;
+  for (std::size_t i = 0; i < tilt.size(); ++i) {
+    if (!density_gradient[i].allFinite() || !tilt[i].allFinite())
+      throw InputError("tilt trend: contact " + std::to_string(i) + " has a value that is not finite");
+    gg += density_gradient[i].squaredNorm();
+    gt += density_gradient[i].dot(tilt[i]);
+    tt += tilt[i].squaredNorm();
+  }
+  const std::size_t n = tilt.size();
+  if (n < std::max<std::size_t>(min_contacts, 2) || !(gg > 0.0)) return {};
+  TiltTrend t;
+  t.slope = gt / gg;
+  // 2n equations (both components), one unknown; Σ(t − βg)² = Σt² − β Σg·t.
+  const double residual_variance = std::max(0.0, tt - t.slope * gt) / static_cast<double>(2 * n - 1);
+  t.slope_variance = residual_variance / gg;
+  if (!(std::abs(t.slope) >= min_t * std::sqrt(t.slope_variance))) return {};
+  t.contacts = n;
+  return t;
+}
+
 VegetationDepth::VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth,
                                  const Eigen::VectorXd& noise, const GpFitOptions& fit,
                                  const GpHyperparameters* warm_start, AngleVarianceScale angle_scale,
-                                 const Eigen::VectorXd& features)
-    : inputs_(inputs), depth_(depth), noise_(noise), features_(features), angle_scale_(angle_scale) {
+                                 const Eigen::VectorXd& features, TiltTrend tilt)
+    : inputs_(inputs), depth_(depth), noise_(noise), features_(features), tilt_(tilt), angle_scale_(angle_scale) {
   if (inputs.rows() != depth.size() || depth.size() != noise.size() || (inputs.rows() > 0 && inputs.cols() != 2) ||
       (features.size() != 0 && features.size() != depth.size()))
     throw InputError("vegetation depth: inputs (" + std::to_string(inputs.rows()) + "x" +
@@ -115,6 +141,13 @@ PlaneEstimate VegetationDepth::epPlane(const SurfPlane& surf) const {
   PlaneEstimate ep{surf.z() - h, surf.roll, surf.pitch, var_h + surf.var_z, surf.var_roll, surf.var_pitch};
   ep.var_roll *= angle_scale_.roll;
   ep.var_pitch *= angle_scale_.pitch;
+  if (tilt_.contacts == 0) return ep;
+  const RollPitch rp = rollPitchFromGradient(gradientFromNormal(surf.normal) - tilt_.tilt(surf.density_gradient));
+  const double var_tilt = tilt_.slope_variance * surf.density_gradient.squaredNorm();
+  ep.roll = rp.roll;
+  ep.pitch = rp.pitch;
+  ep.var_roll += var_tilt;
+  ep.var_pitch += var_tilt;
   return ep;
 }
 

@@ -48,9 +48,10 @@ SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const
 SPlaneEstimator::~SPlaneEstimator() = default;
 
 // H_i = z_Surf,i − z_Pro,i at every training contact that has a Surf-Plane, with
-// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i and, with depth_trend, the Surf-Plane's K_i; and, with
-// calibrate_angles, how much the Surf-Plane's
-// angle variances understate its error against the Pro-Plane there.
+// σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i and, with depth_trend, the Surf-Plane's K_i; with
+// tilt_trend, the Surf-Plane's ∇K_i and its tilt against the pose's ground plane; and, with
+// calibrate_angles, how much the Surf-Plane's angle variances understate its error against
+// the Pro-Plane there.
 void SPlaneEstimator::fitDepth() {
   const Eigen::MatrixXd xy = pro_->trainingInputs();
   const Eigen::MatrixXd y = pro_->trainingOutputs();
@@ -58,6 +59,7 @@ void SPlaneEstimator::fitDepth() {
   Eigen::VectorXd depth(xy.rows()), noise(xy.rows()), points(xy.rows());
   std::vector<SurfPlane> surfs;
   std::vector<PlaneEstimate> pros;
+  std::vector<Eigen::Vector2d> density_gradients, tilts;
   Eigen::Index n = 0;
   SurfPlaneWorkspace workspace;
   for (Eigen::Index i = 0; i < xy.rows(); ++i) {
@@ -68,6 +70,10 @@ void SPlaneEstimator::fitDepth() {
     noise(n) = params_.pose_variance_z + surf.var_z;
     points(n) = static_cast<double>(surf.points);
     ++n;
+    if (params_.tilt_trend) {
+      density_gradients.push_back(surf.density_gradient);
+      tilts.push_back(gradientFromNormal(surf.normal) - gradientFromNormal(normalFromRollPitch({y(i, 1), y(i, 2)})));
+    }
     if (!params_.calibrate_angles) continue;  // the Pro-Plane predictions serve only that
     surfs.push_back(surf);
     pros.push_back(pro_->predict(xy(i, 0), xy(i, 1)));
@@ -77,7 +83,8 @@ void SPlaneEstimator::fitDepth() {
   std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
   depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr,
-                 angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd());
+                 angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd(),
+                 params_.tilt_trend ? fitTiltTrend(density_gradients, tilts) : TiltTrend{});
 }
 
 void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {

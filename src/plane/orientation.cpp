@@ -21,6 +21,10 @@ Eigen::Vector3d normalFromRollPitch(const RollPitch& rp) {
   return {cr * sp, -sr, cr * cp};
 }
 
+Eigen::Vector2d gradientFromNormal(const Eigen::Vector3d& n) { return {-n.x() / n.z(), -n.y() / n.z()}; }
+
+RollPitch rollPitchFromGradient(const Eigen::Vector2d& g) { return rollPitchFromNormal({-g.x(), -g.y(), 1.0}); }
+
 double slopeAngle(const RollPitch& rp) {
   return std::acos(std::clamp(std::cos(rp.roll) * std::cos(rp.pitch), -1.0, 1.0));
 }

@@ -116,6 +116,8 @@ class Footprint {
   // Bins `pts`; the buffers keep their capacity from one build to the next.
   void build(const std::vector<Eigen::Vector3d>& pts, double radius, double cell_size) {
     const double cell = std::max(cell_size, 2.0 * radius / kMaxSide);
+    cell_ = cell;
+    radius_ = radius;
     side_ = std::clamp(static_cast<int>(std::ceil(2.0 * radius / cell)), 1, kMaxSide);
     xs_.clear();
     ys_.clear();
@@ -131,7 +133,7 @@ class Footprint {
       ++count_[cell_of_.back() + 1];
     }
     for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
-      if (count_[c + 1] > 0) occupied_.push_back({count_[c], count_[c + 1]});
+      if (count_[c + 1] > 0) occupied_.push_back({count_[c], count_[c + 1], static_cast<std::uint32_t>(c)});
       count_[c + 1] += count_[c];
     }
     members_.resize(pts.size());
@@ -149,6 +151,70 @@ class Footprint {
   std::uint32_t sample(SplitMix64& rng) const {
     const Span& s = occupied_[rng.below(static_cast<std::uint32_t>(occupied_.size()))];
     return members_[s.begin + rng.below(s.size)];
+  }
+
+  // The median over the occupied cells of each cell's median distance to `plane`, leaving
+  // out points more than `overhead` above it. A cell is one (x, y) of the surface: a trunk's
+  // column of returns, or a canopy return over grass, moves its own cell's median only.
+  double medianCellDistance(const Plane& plane, double overhead) {
+    // Height above the plane along the vertical = signed distance / n.z (n.z > 0).
+    const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
+    const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
+    const float above = static_cast<float>(overhead * plane.n.z());
+    cell_medians_.resize(occupied_.size());
+    std::uint32_t largest = 0;
+    for (const Span& s : occupied_) largest = std::max(largest, s.size);
+    cell_distances_.resize(largest);
+    std::size_t cells = 0;
+    for (const Span& s : occupied_) {
+      std::size_t n = 0;
+      for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
+        const float distance = a * xs_[k] + b * ys_[k] + c * zs_[k] + d;
+        if (distance <= above) cell_distances_[n++] = std::abs(distance);
+      }
+      if (n > 0) cell_medians_[cells++] = median(cell_distances_.data(), n);
+    }
+    return cells > 0 ? median(cell_medians_.data(), cells) : 0.0;
+  }
+
+  // ∇K of SurfPlane::density_gradient: the points' first moment about the mean of the
+  // covered part of the disc, Σ_k p_k − K x̄, divided by that part's second moment about
+  // its mean. The covered part is the disc clipped to the cells that hold points (those not
+  // more than `overhead` above `plane`). On a fully covered disc this is 4 Σ_k p_k / r²,
+  // exact for a linear density; a disc that reaches past the map's edge or into a hole
+  // reads no gradient from its missing side. Cells empty by chance (a cell of the fit is
+  // offset from the map's) count as holes, which makes it noisier and, where points are
+  // sparse, lower. Not spread to empty neighbours: spreading coverage one cell past the
+  // map's edge moves the covered mean by a third of a cell, which the tilt trend turned
+  // into 26° RMS there (measured). Zero when the covered part has no spread.
+  Eigen::Vector2d densityGradient(const Plane& plane, double overhead) {
+    clipCells();
+    const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
+    const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
+    const float above = static_cast<float>(overhead * plane.n.z());
+    double points = 0.0, area = 0.0;
+    Eigen::Vector2d first = Eigen::Vector2d::Zero(), covered_first = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d covered_second = Eigen::Matrix2d::Zero();
+    for (const Span& s : occupied_) {
+      std::size_t n = 0;
+      for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
+        if (!(a * xs_[k] + b * ys_[k] + c * zs_[k] + d <= above)) continue;
+        first += Eigen::Vector2d(xs_[k], ys_[k]);
+        ++n;
+      }
+      if (n == 0) continue;
+      const ClippedCell& clipped = clipped_[s.cell];
+      points += static_cast<double>(n);
+      area += clipped.area;
+      covered_first += clipped.first;
+      covered_second += clipped.second;
+    }
+    if (!(area > 0.0)) return Eigen::Vector2d::Zero();
+    const Eigen::Vector2d mean = covered_first / area;
+    const Eigen::Matrix2d spread = covered_second - area * mean * mean.transpose();  // m⁴
+    if (!(spread.determinant() > 1e-12 * spread.trace() * spread.trace())) return Eigen::Vector2d::Zero();
+    // Density ρ0 + g·p (points/m²) gives first − points·mean = spread·g; ∇K = πr²g.
+    return M_PI * radius_ * radius_ * spread.ldlt().solve(first - points * mean);
   }
 
   // (footprint cells, inlier points) of the plane. Scored in float, branch-free: a
@@ -176,15 +242,73 @@ class Footprint {
   struct Span {
     std::uint32_t begin;
     std::uint32_t size;
+    std::uint32_t cell;  // iy * side_ + ix
   };
   int side_ = 1;
+  double cell_ = 0.0, radius_ = 0.0;  // of the last build()
   std::vector<float> xs_, ys_, zs_;  // in cell order (members_'s)
   std::vector<std::uint16_t> cell_of_;
   std::vector<std::uint32_t> members_;  // point indices grouped by cell
   std::vector<Span> occupied_;
   std::vector<std::uint32_t> count_;   // build()'s counting sort
   std::vector<std::uint32_t> prefix_;  // score()'s running inlier count
+  std::vector<float> cell_distances_, cell_medians_;  // medianCellDistance()'s
+
+  // A cell clipped to the disc: its area (m²) and first and second moments (m³, m⁴) about
+  // the query, by 8 × 8 midpoint sampling.
+  struct ClippedCell {
+    double area = 0.0;
+    Eigen::Vector2d first = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  };
+  std::vector<ClippedCell> clipped_;          // by cell index, for clipped_radius_ and clipped_cell_
+  double clipped_radius_ = -1.0, clipped_cell_ = -1.0;
+
+  // Fills clipped_ for the last build()'s grid; it depends on the radius and cell size only.
+  void clipCells() {
+    if (clipped_radius_ == radius_ && clipped_cell_ == cell_ && clipped_.size() == static_cast<std::size_t>(side_ * side_))
+      return;
+    constexpr int kSamples = 8;
+    const double step = cell_ / kSamples, weight = step * step;
+    clipped_.assign(static_cast<std::size_t>(side_ * side_), ClippedCell{});
+    for (int iy = 0; iy < side_; ++iy) {
+      for (int ix = 0; ix < side_; ++ix) {
+        ClippedCell& out = clipped_[static_cast<std::size_t>(iy * side_ + ix)];
+        for (int sy = 0; sy < kSamples; ++sy) {
+          for (int sx = 0; sx < kSamples; ++sx) {
+            const Eigen::Vector2d p(-radius_ + ix * cell_ + (sx + 0.5) * step, -radius_ + iy * cell_ + (sy + 0.5) * step);
+            if (p.squaredNorm() > radius_ * radius_) continue;
+            out.area += weight;
+            out.first += weight * p;
+            out.second += weight * p * p.transpose();
+          }
+        }
+      }
+    }
+    clipped_radius_ = radius_;
+    clipped_cell_ = cell_;
+  }
+
+  static float median(float* v, std::size_t n) {  // the upper median of v[0, n), reordered
+    // Most cells hold one to three returns: those without a selection.
+    if (n == 1) return v[0];
+    if (n == 2) return std::max(v[0], v[1]);
+    if (n == 3) return std::max(std::min(v[0], v[1]), std::min(std::max(v[0], v[1]), v[2]));
+    std::nth_element(v, v + n / 2, v + n);
+    return v[n / 2];
+  }
 };
+
+// The band of the final least-squares fit: refine_sigmas robust standard deviations
+// (1.4826 × the median over footprint cells of their median distance to `plane`), within
+// [inlier_threshold, 4 inlier_threshold]. Vegetation returns scatter over a few
+// centimetres; a band of one map cell keeps a thin, arbitrarily tilted slice of them, a
+// band that follows their spread keeps the whole layer. The cap keeps a bush or a stone
+// that fills half the disc out of the fit.
+double refineBand(const Plane& plane, const SurfPlaneOptions& o, Footprint& footprint) {
+  const double sigma = 1.4826 * footprint.medianCellDistance(plane, o.overhead_clearance);
+  return std::clamp(o.refine_sigmas * sigma, o.inlier_threshold, 4.0 * o.inlier_threshold);
+}
 
 // RANSAC: the candidate with the largest inlier footprint (ties: more inlier points).
 // Iterations adapt to the footprint ratio, the probability that a cell-first sample is an
@@ -237,6 +361,8 @@ void SurfPlaneOptions::validate() const {
   if (!(kappa_pitch >= 0.0) || !std::isfinite(kappa_pitch))
     invalid("kappa_pitch", kappa_pitch, "must be finite and >= 0");
   if (!(overhead_clearance > 0.0)) invalid("overhead_clearance", overhead_clearance, "must be > 0 m");
+  if (!(refine_sigmas >= 0.0) || !std::isfinite(refine_sigmas))
+    invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
 }
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
@@ -269,6 +395,15 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
     result.status = SurfPlaneStatus::kDegenerate;
     return result;
   }
+  if (options.refine_sigmas > 0.0) {
+    const double band = refineBand(plane, options, buffers.footprint);
+    Plane wide = plane;
+    // A trunk's base in the band can pull the wider fit up its side: keep it only as steep
+    // as RANSAC's candidates may be.
+    if (band > options.inlier_threshold && refine(pts, band, wide) &&
+        wide.n.z() >= std::cos(options.max_tilt))
+      plane = wide;
+  }
 
   // Points higher than overhead_clearance above the plane (a canopy) are above the robot:
   // they are neither ground nor obstacle, and stay out of K and the variances.
@@ -300,6 +435,7 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
+  result.density_gradient = buffers.footprint.densityGradient(plane, options.overhead_clearance);
   return result;
 }
 

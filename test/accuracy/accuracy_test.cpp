@@ -24,8 +24,8 @@ TEST_P(AccuracyOnPreset, ObstacleAndHeightTargetsAngleBounds) {
   EXPECT_LE(a.pe_far.rmse_z, 0.03);
   EXPECT_LE(3.0 * a.pe_far.rmse_z, a.pf_far.rmse_z);
   EXPECT_LE(a.pe_near.rmse_z, a.pro_near.rmse_z) << "near the drive no worse than proprioception";
-  EXPECT_LE(a.pe_far.rmse_roll, 10.0 * M_PI / 180);
-  EXPECT_LE(a.pe_far.rmse_pitch, 10.0 * M_PI / 180);
+  EXPECT_LE(a.pe_far.rmse_roll, 5.0 * M_PI / 180);  // seed 1 measures 2.1-3.1 deg
+  EXPECT_LE(a.pe_far.rmse_pitch, 5.0 * M_PI / 180);
 }
 
 // Seed 1 of the preset with the default parameters and with one switch flipped.
@@ -33,10 +33,10 @@ struct Flipped {
   SceneAccuracy defaults, flipped;
 };
 
-Flipped withAndWithout(const char* preset, bool EstimatorParameters::*flag) {
-  EstimatorParameters changed;
+Flipped withAndWithout(const char* preset, bool EstimatorParameters::*flag, const EstimatorParameters& base = {}) {
+  EstimatorParameters changed = base;
   changed.*flag = !(changed.*flag);
-  Flipped f{runScene(preset, 1, EstimatorParameters{}), runScene(preset, 1, changed)};
+  Flipped f{runScene(preset, 1, base), runScene(preset, 1, changed)};
   EXPECT_EQ(f.defaults.pe_far.points, f.flipped.pe_far.points);
   return f;
 }
@@ -49,10 +49,26 @@ TEST_P(AccuracyOnPreset, DepthTrendLowersTheHeightError) {
   EXPECT_LT(f.defaults.pe_near.rmse_z, f.flipped.pe_near.rmse_z);
 }
 
-// calibrate_angles (off by default) against the truth: the fused angles away from the drive
-// get closer to the true ground's (roll and pitch squared errors summed).
+// tilt_trend (on by default) against the truth: the Surf-Plane's angles less the tilt its
+// density gradient predicts are closer to the true ground's far from the drive
+// (roll and pitch squared errors summed).
+TEST_P(AccuracyOnPreset, TiltTrendLowersTheAngleError) {
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::tilt_trend);
+  const auto sq = [](double v) { return v * v; };
+  EXPECT_LT(sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch),
+            sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch));
+  EXPECT_EQ(f.flipped.pe_far.rmse_z, f.defaults.pe_far.rmse_z) << "the tilt moves the angles only";
+}
+
+// calibrate_angles (off by default) against the truth, on the Surf-Plane as the paper fits
+// it (one-cell band, no tilt trend), whose residuals understate its tilt error most: the
+// fused angles away from the drive get closer to the true ground's (roll and pitch squared
+// errors summed). With the defaults it no longer does on every seed (docs/accuracy.md).
 TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
-  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::calibrate_angles);
+  EstimatorParameters paper_surf;
+  paper_surf.surf.refine_sigmas = 0.0;
+  paper_surf.tilt_trend = false;
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::calibrate_angles, paper_surf);
   const auto sq = [](double v) { return v * v; };
   EXPECT_LT(sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch),
             sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch));

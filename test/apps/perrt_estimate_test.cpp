@@ -85,7 +85,18 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
                           "' --hyper-out '" + path("h3.json") + "'");
   ASSERT_EQ(flat.exit_code, 0) << flat.err;
   std::ifstream h3(path("h3.json"));
-  EXPECT_TRUE(nlohmann::json::parse(h3)["depth"]["trend"].is_null());
+  const auto flat_json = nlohmann::json::parse(h3);
+  EXPECT_TRUE(flat_json["depth"]["trend"].is_null());
+  // tilt_trend: an object when its slope passed the significance test, else null; never
+  // without the switch.
+  ASSERT_TRUE(j["depth"].contains("tilt_trend"));
+  if (!j["depth"]["tilt_trend"].is_null())
+    for (const char* k : {"slope", "slope_variance", "contacts"}) EXPECT_TRUE(j["depth"]["tilt_trend"].contains(k)) << k;
+  const auto untilted = perrt("estimate " + inputs() + " --set tilt_trend=0 --out '" + path("e4.csv") +
+                              "' --hyper-out '" + path("h4.json") + "'");
+  ASSERT_EQ(untilted.exit_code, 0) << untilted.err;
+  std::ifstream h4(path("h4.json"));
+  EXPECT_TRUE(nlohmann::json::parse(h4)["depth"]["tilt_trend"].is_null());
 }
 
 // H.json is enough to recompute the predictions: in pro mode E.csv's z and var_z are the

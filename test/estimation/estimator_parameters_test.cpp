@@ -40,6 +40,10 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_TRUE(p.calibrate_angles);
   p.set("calibrate_angles", "0");
   EXPECT_FALSE(p.calibrate_angles);
+  p.set("tilt_trend", "off");
+  EXPECT_FALSE(p.tilt_trend);
+  p.set("refine_sigmas", "3");
+  EXPECT_DOUBLE_EQ(p.surf.refine_sigmas, 3.0);
 }
 
 TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
@@ -58,6 +62,7 @@ TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
   EXPECT_THROW(p.set("training_size", "-3"), InputError);
   EXPECT_THROW(p.set("mode", "magic"), InputError);
   EXPECT_THROW(p.set("calibrate_angles", "2"), InputError);
+  EXPECT_THROW(p.set("tilt_trend", "yes"), InputError);
   EXPECT_THROW(p.get("nope"), InputError);
 }
 
@@ -74,6 +79,9 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
   EXPECT_THROW(p.validate(), InputError);
   p = {};
   p.set("training_size", "0");
+  EXPECT_THROW(p.validate(), InputError);
+  p = {};
+  p.set("refine_sigmas", "-2.5");
   EXPECT_THROW(p.validate(), InputError);
 }
 

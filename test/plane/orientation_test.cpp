@@ -59,5 +59,17 @@ TEST(Orientation, SlopeIsTheAngleToTheVertical) {
   EXPECT_EQ(slopeAngle({0.0, 0.0}), 0.0);
 }
 
+TEST(Orientation, GradientAndNormalDescribeTheSamePlane) {
+  for (const Eigen::Vector2d g : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-1.2, 0.7)}) {
+    const RollPitch rp = rollPitchFromGradient(g);
+    const Eigen::Vector3d n = normalFromRollPitch(rp);
+    EXPECT_TRUE(gradientFromNormal(n).isApprox(g, 1e-12) || g.isZero()) << g.transpose();
+    EXPECT_NEAR(gradientFromNormal(n).x(), g.x(), 1e-12);
+    EXPECT_NEAR(gradientFromNormal(2.5 * n).y(), g.y(), 1e-12) << "any length of normal";
+    EXPECT_NEAR(n.dot(Eigen::Vector3d(1.0, 0.0, g.x())), 0.0, 1e-12) << "the plane rises g.x along x";
+    EXPECT_NEAR(n.dot(Eigen::Vector3d(0.0, 1.0, g.y())), 0.0, 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace pe_rrtstar

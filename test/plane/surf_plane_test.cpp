@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pe_rrtstar {
@@ -171,6 +172,87 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   o = {};
   o.max_tilt = 2.0;
   expectInvalid(o, "max_tilt");
+  o = {};
+  o.refine_sigmas = -1.0;
+  expectInvalid(o, "refine_sigmas");
+  o = {};
+  o.refine_sigmas = INFINITY;
+  expectInvalid(o, "refine_sigmas");
+}
+
+// Returns in 2 cm cells (one jittered point each, like a voxelised map) over a 0.6 m square
+// on z = gx·x + gy·y: `returns(x)` of them per cell on average (fractions drawn), each at an
+// exponential depth of mean `depth` below the surface plus vertical noise `sigma`, as a
+// LiDAR sees the top of grass.
+template <class Returns>
+std::vector<Eigen::Vector3d> layer(double gx, double gy, Returns returns, double depth, double sigma,
+                                   std::uint64_t seed) {
+  std::vector<Eigen::Vector3d> pts;
+  const double cell = 0.02;
+  auto uniform = [&seed] { return 0.5 + 0.5 * std::erf(test::gaussian(seed) / std::sqrt(2.0)); };
+  for (double x = -0.3; x < 0.3; x += cell) {
+    for (double y = -0.3; y < 0.3; y += cell) {
+      const double expected = returns(x);
+      const int n = static_cast<int>(expected) + (uniform() < expected - std::floor(expected) ? 1 : 0);
+      for (int k = 0; k < n; ++k) {
+        const double px = x + cell * uniform(), py = y + cell * uniform();
+        const double d = depth > 0.0 ? -depth * std::log(1.0 - uniform()) : 0.0;
+        pts.emplace_back(px, py, gx * px + gy * py - d + sigma * test::gaussian(seed));
+      }
+    }
+  }
+  return pts;
+}
+
+// ∇K: about 0 on a uniform density; on a density linear in x (2.5 + 10 x returns a cell:
+// ∇ρ = 10 / (0.02 m)² per m³) up to πr²·∇ρ, less what the fit's cells that are empty by
+// chance take (the layer's cells are offset from the fit's by half a cell: 11% here); and
+// no gradient from a disc half past the map's edge, where the plain first moment of the
+// points would read a steep one.
+TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
+  const double expected = M_PI * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero(), uniform_sum = Eigen::Vector2d::Zero();
+  const int seeds = 10;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    const SurfPlane linear = fitAt(layer(0.1, 0.0, [](double x) { return 2.5 + 10.0 * x; }, 0.0, 0.005, seed), 0, 0);
+    const SurfPlane uniform = fitAt(layer(0.1, 0.0, [](double) { return 2.5; }, 0.0, 0.005, seed), 0, 0);
+    ASSERT_TRUE(linear.valid() && uniform.valid());
+    sum += linear.density_gradient;
+    uniform_sum += uniform.density_gradient;
+  }
+  EXPECT_LT(sum.x() / seeds, 1.02 * expected);
+  EXPECT_GT(sum.x() / seeds, 0.8 * expected);
+  EXPECT_LT(std::abs(sum.y() / seeds), 0.1 * expected);
+  EXPECT_LT((uniform_sum / seeds).norm(), 0.1 * expected);
+  Eigen::Vector2d edge_sum = Eigen::Vector2d::Zero();
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    auto pts = layer(0.1, 0.0, [](double) { return 2.5; }, 0.0, 0.005, seed);
+    pts.erase(std::remove_if(pts.begin(), pts.end(), [](const Eigen::Vector3d& p) { return p.x() > 0.05; }),
+              pts.end());  // the map ends at x = 0.05
+    const SurfPlane edge = fitAt(pts, 0, 0);
+    ASSERT_TRUE(edge.valid());
+    edge_sum += edge.density_gradient;
+  }
+  EXPECT_LT((edge_sum / seeds).norm(), 0.1 * expected) << "the map's edge is not a change of density";
+}
+
+// Returns scattered over a few centimetres below the top, as in grass: the final fit over a
+// band that follows their spread gives a less tilted plane than the one-cell RANSAC band.
+TEST(SurfPlane, RefineBandFollowingTheSpreadLowersTheTiltError) {
+  const double gx = 0.2, gy = -0.1;
+  const RollPitch want = expectedOrientation(gx, gy);
+  double wide2 = 0.0, narrow2 = 0.0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const auto pts = layer(gx, gy, [](double) { return 3.0; }, 0.025, 0.015, seed);
+    SurfPlaneOptions narrow;
+    narrow.refine_sigmas = 0.0;
+    const SurfPlane a = fitAt(pts, 0, 0), b = fitAt(pts, 0, 0, narrow);
+    ASSERT_TRUE(a.valid() && b.valid());
+    wide2 += std::pow(a.roll - want.roll, 2) + std::pow(a.pitch - want.pitch, 2);
+    narrow2 += std::pow(b.roll - want.roll, 2) + std::pow(b.pitch - want.pitch, 2);
+  }
+  EXPECT_LT(wide2, 0.5 * narrow2) << "RMS tilt error " << std::sqrt(wide2 / 30) / kDeg << " against "
+                                  << std::sqrt(narrow2 / 30) / kDeg << " deg";
 }
 
 }  // namespace

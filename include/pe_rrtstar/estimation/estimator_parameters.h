@@ -45,6 +45,11 @@ struct EstimatorParameters {
   /// its height; along the drive the line learns by how much. Far from the drive the
   /// constant mean knows nothing of the local vegetation (docs/accuracy.md).
   bool depth_trend = true;
+  /// pe mode: the EP-Plane's roll and pitch are the Surf-Plane's less the tilt its density
+  /// gradient predicts (TiltTrend), fitted on the trajectory's contacts against the poses'
+  /// angles: where vegetation grows taller across the disc, its top is tilted against the
+  /// ground (docs/accuracy.md).
+  bool tilt_trend = true;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing

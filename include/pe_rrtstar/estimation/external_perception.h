@@ -57,6 +57,30 @@ struct DepthTrend {
 DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& depth,
                          std::size_t min_contacts = 10, double min_t = 3.0);
 
+/// The tilt a change of vegetation height across the disc puts in the Surf-Plane, as a
+/// linear function of the disc's density gradient ∇K (SurfPlane::density_gradient), fitted
+/// along the trajectory against the ground's gradient there (the poses' roll and pitch):
+/// ∇z_Surf − ∇z_ground ≈ slope·∇K, least squares through the origin over both components
+/// of every contact. Taller vegetation holds more returns (see DepthTrend), so where it
+/// grows taller across the disc, its top rises and the points crowd on that side. Because
+/// ∇K is itself noisy, the least-squares slope is shrunk toward 0 by that noise (regression
+/// dilution), which is the slope that best predicts the tilt from a noisy ∇K.
+struct TiltTrend {
+  double slope = 0.0;           ///< m/m per point/m (ideally DepthTrend::slope, m per point).
+  double slope_variance = 0.0;  ///< Variance of the slope from the residuals, (m/m per point/m)².
+  std::size_t contacts = 0;     ///< 0: no trend (no correction).
+
+  /// The Surf-Plane's tilt against the ground at density gradient `g`, m/m.
+  Eigen::Vector2d tilt(const Eigen::Vector2d& g) const { return slope * g; }
+};
+
+/// TiltTrend of the tilt errors `tilt` (∇z_Surf − ∇z_ground at the contacts, m/m) in the
+/// density gradients `density_gradient` (points/m); none (contacts 0) with fewer than
+/// `min_contacts` contacts, no spread in ∇K, or a slope within `min_t` standard errors of 0.
+/// \throws InputError if the sizes differ or a value is not finite.
+TiltTrend fitTiltTrend(const std::vector<Eigen::Vector2d>& density_gradient, const std::vector<Eigen::Vector2d>& tilt,
+                       std::size_t min_contacts = 10, double min_t = 3.0);
+
 /// The depth of the vegetation (Surf-Plane height minus ground-contact height) at the
 /// trajectory's contacts, H_i = z_Surf,i − z_Pro,i with noise σ²_H,i = σ²_Pro,z,i + σ²_Surf,z,i,
 /// regressed by a heteroscedastic univariate GP, optionally on top of a DepthTrend in the
@@ -70,17 +94,20 @@ class VegetationDepth {
   /// `angle_scale` multiplies the Surf-Plane's roll and pitch variances in the EP-Plane.
   /// `features` (n, the Surf-Plane point counts K_i, or empty for no trend) are fitted a
   /// DepthTrend. \throws InputError on mismatched sizes or non-finite values.
+  /// `tilt` corrects the Surf-Plane's roll and pitch in the EP-Plane.
   VegetationDepth(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& depth, const Eigen::VectorXd& noise,
                   const GpFitOptions& fit, const GpHyperparameters* warm_start = nullptr,
-                  AngleVarianceScale angle_scale = {}, const Eigen::VectorXd& features = {});
+                  AngleVarianceScale angle_scale = {}, const Eigen::VectorXd& features = {}, TiltTrend tilt = {});
 
   /// Ĥ(x, y) at feature value φ and its latent variance σ²_H,* (the GP's plus the trend's;
   /// infinite without training data), m and m².
   std::pair<double, double> predict(double x, double y, double feature) const;
 
   /// The EP-Plane under `surf`: z = z_Surf − Ĥ (at φ = surf.points), σ²_z = σ²_H,* +
-  /// σ²_Surf,z; roll and pitch are the Surf-Plane's (the vegetation is taken as uniform),
-  /// their variances the Surf-Plane's times angleScale().
+  /// σ²_Surf,z; roll and pitch are those of the gradient ∇z_Surf − tiltTrend().tilt(∇K)
+  /// (the Surf-Plane's own without a tilt trend: the vegetation is then taken as uniform),
+  /// their variances the Surf-Plane's times angleScale(), plus the tilt slope's variance
+  /// times |∇K|².
   PlaneEstimate epPlane(const SurfPlane& surf) const;
 
   bool trained() const { return fit_.has_value(); }
@@ -90,6 +117,7 @@ class VegetationDepth {
   const Eigen::VectorXd& noise() const { return noise_; }
   const AngleVarianceScale& angleScale() const { return angle_scale_; }
   const DepthTrend& trend() const { return trend_; }
+  const TiltTrend& tiltTrend() const { return tilt_; }
   /// The point counts K_i given for the trend (empty when none were; kept when the line
   /// failed its significance test and trend().contacts is 0).
   const Eigen::VectorXd& features() const { return features_; }
@@ -102,6 +130,7 @@ class VegetationDepth {
   Eigen::VectorXd noise_;
   Eigen::VectorXd features_;
   DepthTrend trend_;
+  TiltTrend tilt_;
   std::optional<GpFitResult> fit_;
   AngleVarianceScale angle_scale_;
 };

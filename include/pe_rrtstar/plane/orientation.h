@@ -27,6 +27,12 @@ RollPitch rollPitchFromNormal(const Eigen::Vector3d& n);
 /// Upward unit normal of the plane with the given roll/pitch.
 Eigen::Vector3d normalFromRollPitch(const RollPitch& rp);
 
+/// Ground gradient (∂z/∂x, ∂z/∂y) of the plane with upward normal n (n.z > 0), m/m.
+Eigen::Vector2d gradientFromNormal(const Eigen::Vector3d& n);
+
+/// Roll/pitch of the plane z = g.x·x + g.y·y (+ const).
+RollPitch rollPitchFromGradient(const Eigen::Vector2d& g);
+
 /// Slope angle in radians of a plane with the given roll/pitch: arccos(cos r cos p),
 /// the angle between its normal and the vertical; the argument is clamped to [−1, 1].
 double slopeAngle(const RollPitch& rp);

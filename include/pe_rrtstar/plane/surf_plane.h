@@ -28,6 +28,11 @@ struct SurfPlaneOptions {
   /// Points higher than this above the fitted plane are overhead (a tree's canopy, above the
   /// robot) and are left out of K and the variances, m. Infinity keeps every point.
   double overhead_clearance = 1.5;
+  /// The final least-squares fit takes the points within this many robust standard
+  /// deviations of the RANSAC plane (1.4826 × the median over footprint cells of each
+  /// cell's median distance), clamped to [inlier_threshold, 4 inlier_threshold]; 0 keeps
+  /// the RANSAC band, inlier_threshold.
+  double refine_sigmas = 2.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
 
   /// \throws InputError naming the first invalid field and its value.
@@ -55,6 +60,15 @@ struct SurfPlane {
   std::size_t points = 0;  ///< K: points in the cylinder, overhead points excluded.
   std::size_t overhead = 0;  ///< Points in the cylinder higher than overhead_clearance above the plane.
   std::size_t inliers = 0; ///< Points within inlier_threshold of the final plane.
+  /// ∇K: how fast K would change per metre of moving the disc, points/m, if the disc were
+  /// fully covered: the K points' first moment about the mean of the covered part of the
+  /// disc (the disc clipped to the inlier_threshold-sized cells that hold points), divided
+  /// by that part's second moment about its mean, times πr². On a fully covered disc of
+  /// radius r this is 4 Σ_k (x_k − x, y_k − y) / r², exact for a density linear across it;
+  /// a disc reaching past the map's edge or into a hole reads no gradient from its missing
+  /// side. Cells empty by chance count as holes, which lowers it where points are sparse
+  /// (11% on the unit test's layer). 0 on a uniform density.
+  Eigen::Vector2d density_gradient = Eigen::Vector2d::Zero();
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }
   double z() const { return center.z(); }
@@ -81,7 +95,9 @@ class SurfPlaneWorkspace {
 ///
 /// RANSAC over 3-point samples (iterations adapted to the inlier ratio, steep candidates
 /// rejected), then least-squares refinement on the inliers, so a trunk or a stone in the
-/// cylinder does not tilt the plane. The normal points up. Variances, over the K points of
+/// cylinder does not tilt the plane; then a last least-squares fit over the band that the
+/// points' own spread sets (refine_sigmas), so that the whole layer of vegetation returns
+/// sets the tilt, not a one-cell slice of it. The normal points up. Variances, over the K points of
 /// the cylinder that are not overhead (see overhead_clearance):
 ///   σ²_z = Σ_k (z_k − z_plane(x_k, y_k))² / (K−1),
 ///   σ²_roll = κ_r Σ_k [n·(p_k − c)]² / (K−1), σ²_pitch likewise with κ_p.

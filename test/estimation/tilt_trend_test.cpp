@@ -1,0 +1,119 @@
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/estimation/external_perception.h"
+#include "pe_rrtstar/plane/orientation.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace pe_rrtstar {
+namespace {
+
+// Density gradients ∇K of about ±500 points/m per component, as 0.15 m discs show at the
+// edge of a grass patch, and tilts slope·∇K + N(0, sd²) per component.
+struct TiltData {
+  std::vector<Eigen::Vector2d> gradient, tilt;
+};
+
+TiltData tiltData(int n, double slope, double sd, std::uint64_t seed) {
+  TiltData d;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d g(500.0 * test::gaussian(seed), 500.0 * test::gaussian(seed));
+    d.gradient.push_back(g);
+    d.tilt.push_back(slope * g + sd * Eigen::Vector2d(test::gaussian(seed), test::gaussian(seed)));
+  }
+  return d;
+}
+
+TEST(TiltTrend, RecoversTheSlopeAndItsVariance) {
+  const TiltData d = tiltData(300, 4.5e-4, 0.03, 5);
+  const TiltTrend t = fitTiltTrend(d.gradient, d.tilt);
+  ASSERT_EQ(t.contacts, 300u);
+  EXPECT_NEAR(t.slope, 4.5e-4, 0.05 * 4.5e-4);
+  double gg = 0.0;
+  for (const auto& g : d.gradient) gg += g.squaredNorm();
+  EXPECT_NEAR(t.slope_variance, 0.03 * 0.03 / gg, 0.2 * 0.03 * 0.03 / gg);
+  EXPECT_TRUE(t.tilt(Eigen::Vector2d(100.0, -200.0)).isApprox(t.slope * Eigen::Vector2d(100.0, -200.0)));
+}
+
+// A ∇K measured with noise of the same spread as its signal: least squares halves the slope
+// (var g / (var g + var e)), which is the slope that best predicts the tilt from what is
+// measured.
+TEST(TiltTrend, NoisyGradientsShrinkTheSlopeToTheBestPredictor) {
+  std::uint64_t seed = 17;
+  TiltData d = tiltData(4000, 4.5e-4, 0.0, 9);
+  for (auto& g : d.gradient) g += 500.0 * Eigen::Vector2d(test::gaussian(seed), test::gaussian(seed));
+  const TiltTrend t = fitTiltTrend(d.gradient, d.tilt);
+  ASSERT_GT(t.contacts, 0u);
+  EXPECT_NEAR(t.slope, 0.5 * 4.5e-4, 0.05 * 4.5e-4);
+}
+
+TEST(TiltTrend, NoTrendWithoutEvidence) {
+  const TiltData d = tiltData(50, 4.5e-4, 0.03, 8);
+  const std::vector<Eigen::Vector2d> few_g(d.gradient.begin(), d.gradient.begin() + 9);
+  const std::vector<Eigen::Vector2d> few_t(d.tilt.begin(), d.tilt.begin() + 9);
+  EXPECT_EQ(fitTiltTrend(few_g, few_t).contacts, 0u);  // below min_contacts
+  const std::vector<Eigen::Vector2d> zero(50, Eigen::Vector2d::Zero());
+  const TiltTrend flat = fitTiltTrend(zero, d.tilt);  // a uniform density says nothing
+  EXPECT_EQ(flat.contacts, 0u);
+  EXPECT_EQ(flat.tilt(Eigen::Vector2d(300.0, 0.0)), Eigen::Vector2d::Zero());
+  int fitted = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const TiltData noise = tiltData(60, 0.0, 0.05, seed);
+    fitted += fitTiltTrend(noise.gradient, noise.tilt).contacts > 0;
+  }
+  EXPECT_LE(fitted, 1) << "|t| >= 3 by chance: about 0.3% of the seeds";
+}
+
+TEST(TiltTrend, BadInputIsAnError) {
+  const TiltData d = tiltData(20, 4.5e-4, 0.03, 3);
+  EXPECT_THROW(fitTiltTrend(d.gradient, std::vector<Eigen::Vector2d>(d.tilt.begin(), d.tilt.end() - 1)), InputError);
+  TiltData bad = d;
+  bad.tilt[4].y() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    fitTiltTrend(bad.gradient, bad.tilt);
+    FAIL() << "a NaN tilt was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact 4"), std::string::npos) << e.what();
+  }
+}
+
+// The EP-Plane takes the Surf-Plane's gradient less the predicted tilt, and the slope's
+// variance times |∇K|² on top of the Surf-Plane's angle variances.
+TEST(TiltTrend, EpPlaneTakesTheTiltOffTheSurfPlane) {
+  const Eigen::MatrixXd xy = (Eigen::MatrixXd(3, 2) << 0, 0, 1, 0, 2, 0).finished();
+  const Eigen::VectorXd depth = Eigen::VectorXd::Constant(3, 0.1), noise = Eigen::VectorXd::Constant(3, 1e-4);
+  TiltTrend tilt;
+  tilt.slope = 4e-4;
+  tilt.slope_variance = 1e-10;
+  tilt.contacts = 100;
+  const VegetationDepth with(xy, depth, noise, GpFitOptions{}, nullptr, {}, {}, tilt);
+  const VegetationDepth without(xy, depth, noise, GpFitOptions{});
+  SurfPlane surf;
+  surf.status = SurfPlaneStatus::kOk;
+  const Eigen::Vector2d g(0.25, -0.1), density(300.0, 150.0);
+  surf.normal = normalFromRollPitch(rollPitchFromGradient(g));
+  const RollPitch rp = rollPitchFromNormal(surf.normal);
+  surf.roll = rp.roll;
+  surf.pitch = rp.pitch;
+  surf.var_roll = 1e-3;
+  surf.var_pitch = 2e-3;
+  surf.density_gradient = density;
+  const PlaneEstimate a = with.epPlane(surf), b = without.epPlane(surf);
+  const RollPitch want = rollPitchFromGradient(g - 4e-4 * density);
+  EXPECT_NEAR(a.roll, want.roll, 1e-12);
+  EXPECT_NEAR(a.pitch, want.pitch, 1e-12);
+  EXPECT_NEAR(a.var_roll, 1e-3 + 1e-10 * density.squaredNorm(), 1e-15);
+  EXPECT_NEAR(a.var_pitch, 2e-3 + 1e-10 * density.squaredNorm(), 1e-15);
+  EXPECT_EQ(b.roll, surf.roll);
+  EXPECT_EQ(b.pitch, surf.pitch);
+  EXPECT_EQ(b.var_roll, surf.var_roll);
+  EXPECT_EQ(a.z, b.z) << "the tilt moves the angles only";
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
