@@ -115,6 +115,30 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   return out;
 }
 
+std::vector<double> mapEdgeAngleErrors(const std::string& preset, std::uint64_t seed,
+                                       const std::vector<EstimatorParameters>& variants, double band, int queries) {
+  const Scene scene = generateScene(presetSpec(preset), seed);
+  auto map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(scene.points));
+  std::vector<double> out;
+  for (const EstimatorParameters& v : variants) {
+    const SPlaneEstimator pe(map, scene.trajectory, forMode(v, EstimatorMode::kPe, scene));
+    SplitMix64 rng(mixSeed(seed, 0xED6E));
+    double e2 = 0.0;
+    int n = 0;
+    for (int i = 0; i < queries; ++i) {
+      const double x = scene.lower.x() + band * rng.uniform();
+      const double y = scene.lower.y() + 1.0 + (scene.upper.y() - scene.lower.y() - 2.0) * rng.uniform();
+      const TerrainEstimate e = pe.estimate(x, y);
+      if (!e.has_surface) continue;
+      const RollPitch t = rollPitchFromNormal(scene.terrain.groundNormal(x, y));
+      e2 += (e.support.roll - t.roll) * (e.support.roll - t.roll) + (e.support.pitch - t.pitch) * (e.support.pitch - t.pitch);
+      ++n;
+    }
+    out.push_back(n > 0 ? std::sqrt(e2 / (2.0 * n)) : std::numeric_limits<double>::quiet_NaN());
+  }
+  return out;
+}
+
 ModeErrors pool(const std::vector<ModeErrors>& parts) {
   ModeErrors out;
   double z2 = 0, r2 = 0, p2 = 0;

@@ -36,6 +36,14 @@ struct SceneAccuracy {
 /// base_height set per mode and scene) and evaluates them at seeded query points.
 SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base);
 
+/// RMS error (rad) of the pe estimates' roll and pitch, pooled, at `queries` seeded points
+/// within `band` m of the scene's lower x edge, where its map ends: one figure for each of
+/// `variants` (the parameters, with mode and base_height set as runScene does), on one
+/// generated scene.
+std::vector<double> mapEdgeAngleErrors(const std::string& preset, std::uint64_t seed,
+                                       const std::vector<EstimatorParameters>& variants, double band = 0.1,
+                                       int queries = 400);
+
 /// RMSE over several scenes' errors, weighted by their point counts.
 ModeErrors pool(const std::vector<ModeErrors>& parts);
 

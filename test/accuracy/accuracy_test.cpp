@@ -60,6 +60,19 @@ TEST_P(AccuracyOnPreset, TiltTrendLowersTheAngleError) {
   EXPECT_EQ(f.flipped.pe_far.rmse_z, f.defaults.pe_far.rmse_z) << "the tilt moves the angles only";
 }
 
+// Where the map ends, a disc holds points on one side only. That is not a density gradient:
+// within 0.1 m of the edge the tilt trend may cost a little (its ∇K is noisier where half
+// the disc is empty), never a multiple of the error without it. Seed 1 measures 1.14-1.33
+// times; the plain first moment of the points, an earlier version, 3.1-4.8 times.
+TEST_P(AccuracyOnPreset, TiltTrendDoesNotReadTheMapEdgeAsATilt) {
+  EstimatorParameters without;
+  without.tilt_trend = false;
+  const std::vector<double> e = mapEdgeAngleErrors(GetParam(), 1, {EstimatorParameters{}, without});
+  ASSERT_EQ(e.size(), 2u);
+  ASSERT_TRUE(std::isfinite(e[0]) && std::isfinite(e[1]));
+  EXPECT_LT(e[0], 1.5 * e[1]) << "with " << e[0] * 180 / M_PI << " deg, without " << e[1] * 180 / M_PI << " deg";
+}
+
 // calibrate_angles (off by default) against the truth, on the Surf-Plane as the paper fits
 // it (one-cell band, no tilt trend), whose residuals understate its tilt error most: the
 // fused angles away from the drive get closer to the true ground's (roll and pitch squared
