@@ -23,6 +23,16 @@ struct Plane {
   double heightAt(double x, double y) const { return -(n.x() * x + n.y() * y + d) / n.z(); }
 };
 
+// A plane's signed distance in float: enough to rank candidates and to count or bin the
+// points, which the footprint stores in float; the chosen plane is refined in double.
+struct FloatPlane {
+  explicit FloatPlane(const Plane& p)
+      : a(static_cast<float>(p.n.x())), b(static_cast<float>(p.n.y())), c(static_cast<float>(p.n.z())),
+        d(static_cast<float>(p.d)) {}
+  float distance(float x, float y, float z) const { return a * x + b * y + c * z + d; }
+  float a, b, c, d;
+};
+
 [[noreturn]] void invalid(const char* field, double value, const char* rule) {
   std::ostringstream os;
   os << "surf-plane option '" << field << "' " << rule << " (got " << value << ")";
@@ -124,6 +134,7 @@ class Footprint {
     zs_.clear();
     cell_of_.clear();
     occupied_.clear();
+    largest_span_ = 0;
     cell_of_.reserve(pts.size());
     count_.assign(static_cast<std::size_t>(side_ * side_) + 1, 0);
     for (const auto& p : pts) {
@@ -134,6 +145,7 @@ class Footprint {
     }
     for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
       if (count_[c + 1] > 0) occupied_.push_back({count_[c], count_[c + 1], static_cast<std::uint32_t>(c)});
+      largest_span_ = std::max(largest_span_, count_[c + 1]);
       count_[c + 1] += count_[c];
     }
     members_.resize(pts.size());
@@ -147,6 +159,9 @@ class Footprint {
 
   std::size_t occupiedCells() const { return occupied_.size(); }
 
+  // Signed distance to `f` of the k-th point in cell order.
+  float distanceOf(const FloatPlane& f, std::size_t k) const { return f.distance(xs_[k], ys_[k], zs_[k]); }
+
   // A point drawn uniformly over the occupied cells, then within its cell.
   std::uint32_t sample(SplitMix64& rng) const {
     const Span& s = occupied_[rng.below(static_cast<std::uint32_t>(occupied_.size()))];
@@ -157,19 +172,16 @@ class Footprint {
   // out points more than `overhead` above it. A cell is one (x, y) of the surface: a trunk's
   // column of returns, or a canopy return over grass, moves its own cell's median only.
   double medianCellDistance(const Plane& plane, double overhead) {
+    const FloatPlane f(plane);
     // Height above the plane along the vertical = signed distance / n.z (n.z > 0).
-    const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
-    const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
     const float above = static_cast<float>(overhead * plane.n.z());
     cell_medians_.resize(occupied_.size());
-    std::uint32_t largest = 0;
-    for (const Span& s : occupied_) largest = std::max(largest, s.size);
-    cell_distances_.resize(largest);
+    cell_distances_.resize(largest_span_);
     std::size_t cells = 0;
     for (const Span& s : occupied_) {
       std::size_t n = 0;
       for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
-        const float distance = a * xs_[k] + b * ys_[k] + c * zs_[k] + d;
+        const float distance = distanceOf(f, k);
         if (distance <= above) cell_distances_[n++] = std::abs(distance);
       }
       if (n > 0) cell_medians_[cells++] = median(cell_distances_.data(), n);
@@ -189,16 +201,15 @@ class Footprint {
   // into 26° RMS there (measured). Zero when the covered part has no spread.
   Eigen::Vector2d densityGradient(const Plane& plane, double overhead) {
     clipCells();
-    const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
-    const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
-    const float above = static_cast<float>(overhead * plane.n.z());
+    const FloatPlane f(plane);
+    const float above = static_cast<float>(overhead * plane.n.z());  // as in medianCellDistance()
     double points = 0.0, area = 0.0;
     Eigen::Vector2d first = Eigen::Vector2d::Zero(), covered_first = Eigen::Vector2d::Zero();
     Eigen::Matrix2d covered_second = Eigen::Matrix2d::Zero();
     for (const Span& s : occupied_) {
       std::size_t n = 0;
       for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
-        if (!(a * xs_[k] + b * ys_[k] + c * zs_[k] + d <= above)) continue;
+        if (!(distanceOf(f, k) <= above)) continue;
         first += Eigen::Vector2d(xs_[k], ys_[k]);
         ++n;
       }
@@ -221,8 +232,7 @@ class Footprint {
   // candidate only has to be ranked, the chosen one is refined in double. The points are
   // stored cell by cell, so a cell is covered when its span holds an inlier.
   std::pair<std::size_t, std::size_t> score(const Plane& plane, double threshold) {
-    const float a = static_cast<float>(plane.n.x()), b = static_cast<float>(plane.n.y());
-    const float c = static_cast<float>(plane.n.z()), d = static_cast<float>(plane.d);
+    const FloatPlane f(plane);
     const float t = static_cast<float>(threshold);
     // Inliers counted as a running sum over the cell-ordered points; a cell is covered when
     // the sum grows across its span. Both loops are branch-free.
@@ -230,7 +240,7 @@ class Footprint {
     std::uint32_t inliers = 0;
     prefix_[0] = 0;
     for (std::size_t k = 0; k < xs_.size(); ++k) {
-      inliers += std::abs(a * xs_[k] + b * ys_[k] + c * zs_[k] + d) <= t;
+      inliers += std::abs(distanceOf(f, k)) <= t;
       prefix_[k + 1] = inliers;
     }
     std::size_t cells = 0;
@@ -250,6 +260,7 @@ class Footprint {
   std::vector<std::uint16_t> cell_of_;
   std::vector<std::uint32_t> members_;  // point indices grouped by cell
   std::vector<Span> occupied_;
+  std::uint32_t largest_span_ = 0;  // points in the fullest cell
   std::vector<std::uint32_t> count_;   // build()'s counting sort
   std::vector<std::uint32_t> prefix_;  // score()'s running inlier count
   std::vector<float> cell_distances_, cell_medians_;  // medianCellDistance()'s
@@ -266,8 +277,7 @@ class Footprint {
 
   // Fills clipped_ for the last build()'s grid; it depends on the radius and cell size only.
   void clipCells() {
-    if (clipped_radius_ == radius_ && clipped_cell_ == cell_ && clipped_.size() == static_cast<std::size_t>(side_ * side_))
-      return;
+    if (clipped_radius_ == radius_ && clipped_cell_ == cell_) return;  // side_ follows from both
     constexpr int kSamples = 8;
     const double step = cell_ / kSamples, weight = step * step;
     clipped_.assign(static_cast<std::size_t>(side_ * side_), ClippedCell{});
