@@ -123,18 +123,15 @@ std::vector<double> mapEdgeAngleErrors(const std::string& preset, std::uint64_t 
   for (const EstimatorParameters& v : variants) {
     const SPlaneEstimator pe(map, scene.trajectory, forMode(v, EstimatorMode::kPe, scene));
     SplitMix64 rng(mixSeed(seed, 0xED6E));
-    double e2 = 0.0;
-    int n = 0;
+    Accumulator edge;
     for (int i = 0; i < queries; ++i) {
       const double x = scene.lower.x() + band * rng.uniform();
       const double y = scene.lower.y() + 1.0 + (scene.upper.y() - scene.lower.y() - 2.0) * rng.uniform();
-      const TerrainEstimate e = pe.estimate(x, y);
-      if (!e.has_surface) continue;
-      const RollPitch t = rollPitchFromNormal(scene.terrain.groundNormal(x, y));
-      e2 += (e.support.roll - t.roll) * (e.support.roll - t.roll) + (e.support.pitch - t.pitch) * (e.support.pitch - t.pitch);
-      ++n;
+      edge.add(pe.estimate(x, y), scene.terrain);
     }
-    out.push_back(n > 0 ? std::sqrt(e2 / (2.0 * n)) : std::numeric_limits<double>::quiet_NaN());
+    const ModeErrors m = edge.result();
+    out.push_back(m.points > 0 ? std::hypot(m.rmse_roll, m.rmse_pitch) / std::sqrt(2.0)
+                               : std::numeric_limits<double>::quiet_NaN());
   }
   return out;
 }
