@@ -41,7 +41,7 @@ class AnalyticTerrain : public TerrainEstimator {
     e.y = y;
     e.has_surface = std::isfinite(x) && std::isfinite(y) && x >= lo.x() && y >= lo.y() && x <= hi.x() && y <= hi.y();
     if (!e.has_surface) return e;
-    const RollPitch rp = rollPitchFromNormal(Eigen::Vector3d(-gx, -gy, 1.0));
+    const RollPitch rp = rollPitchFromGradient({gx, gy});
     e.support.z = gx * x + gy * y;
     e.support.roll = rp.roll;
     e.support.pitch = rp.pitch;

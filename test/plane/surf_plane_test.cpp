@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Expected roll/pitch of z = z0 + gx·x + gy·y: its upward normal is (−gx, −gy, 1).
-RollPitch expectedOrientation(double gx, double gy) { return rollPitchFromNormal({-gx, -gy, 1.0}); }
+// Expected roll/pitch of z = z0 + gx·x + gy·y.
+RollPitch expectedOrientation(double gx, double gy) { return rollPitchFromGradient({gx, gy}); }
 
 SurfPlane fitAt(const std::vector<Eigen::Vector3d>& pts, double x, double y, const SurfPlaneOptions& o = {}) {
   const auto map = PointCloudMap::fromPoints(pts);
