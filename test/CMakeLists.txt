@@ -25,6 +25,7 @@ target_link_libraries(test_support PUBLIC pe_rrtstar::core)
 target_compile_definitions(test_support PUBLIC
   PE_RRTSTAR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
+add_subdirectory(common)
 add_subdirectory(map)
 add_subdirectory(plane)
 add_subdirectory(gp)

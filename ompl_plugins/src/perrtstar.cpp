@@ -69,6 +69,9 @@ PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<
                      "0,1");
   declareParam<double>("inflation_radius", this, &PERRTstar::setInflationRadius, &PERRTstar::getInflationRadius,
                        "0.:0.05:10.");
+  declareParam<double>("path_bias", this, &PERRTstar::setPathBias, &PERRTstar::getPathBias, "0.:.05:.95");
+  declareParam<double>("path_bias_radius", this, &PERRTstar::setPathBiasRadius, &PERRTstar::getPathBiasRadius,
+                       "0.05:0.05:100.");
   // Re-declared so that setting them by name goes through the checking setters.
   declareParam<double>("range", this, &PERRTstar::setRange, &PERRTstar::getRange, "0.:1.:10000.");
   declareParam<double>("goal_bias", this, &PERRTstar::setGoalBias, &PERRTstar::getGoalBias, "0.:.05:1.");
@@ -85,6 +88,18 @@ void PERRTstar::setInflationRadius(double radius) {
     throw InputError(getName() + ": inflation_radius must be finite and >= 0 m (got " + std::to_string(radius) + ")");
   inflation_radius_ = radius;
   if (obstacles_) obstacles_->setInflationRadius(radius);
+}
+
+void PERRTstar::setPathBias(double probability) {
+  if (!(probability >= 0.0 && probability < 1.0))
+    throw InputError(getName() + ": path_bias must be in [0, 1) (got " + std::to_string(probability) + ")");
+  path_bias_ = probability;
+}
+
+void PERRTstar::setPathBiasRadius(double radius) {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw InputError(getName() + ": path_bias_radius must be finite and > 0 m (got " + std::to_string(radius) + ")");
+  path_bias_radius_ = radius;
 }
 
 void PERRTstar::setRange(double distance) {
@@ -175,10 +190,21 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
     goal_s->sampleGoal(state);
     return true;
   }
+  if (bestGoalMotion_ != nullptr && path_bias_ > 0.0 && rng_.uniform01() < path_bias_ && sampleNearBestPath(state))
+    return true;
   if (useInformedSampling_ && bestGoalMotion_ != nullptr && infSampler_ && opt_->isFinite(bestCost_))
     return infSampler_->sampleUniform(state, bestCost_);
   sampler_->sampleUniform(state);
   return true;
+}
+
+bool PERRTstar::sampleNearBestPath(ompl::base::State* state) {
+  std::vector<Eigen::Vector2d> polyline;
+  for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) polyline.push_back(xy(m->state));
+  std::vector<double> offset(2);
+  rng_.uniformInBall(path_bias_radius_, offset);
+  setXY(state, pointAlongPolyline(polyline, rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
+  return si_->satisfiesBounds(state);
 }
 
 ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationCondition& ptc) {

@@ -1,6 +1,7 @@
 #include "analytic_terrain.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
@@ -62,6 +63,7 @@ class TreeHarness : public PERRTstar {
     return m;
   }
   std::size_t purn(double x, double y) { return purnBranch({x, y}); }
+  bool sampleNearPath(ompl::base::State* state) { return sampleNearBestPath(state); }
 
   std::vector<Motion*> live() const {
     std::vector<Motion*> out;
@@ -178,6 +180,36 @@ TEST_F(PurnBranch, RemovesAMotionWhoseEdgeCrossesTheDisc) {
   EXPECT_EQ(planner->purn(1.5, 1.25), 2u);  // a and c
   EXPECT_EQ(planner->live().size(), 1u);
   EXPECT_EQ(planner->violation(), "");
+}
+
+// Path-biased samples: within path_bias_radius of the best path, uniform along its length
+// (segments of 2 m and 6 m: a quarter of the samples nearest the first), inside the bounds.
+TEST_F(PurnBranch, PathBiasedSamplesLieAroundTheBestPathUniformlyAlongIt) {
+  ompl::RNG::setSeed(11);
+  planner->setPathBiasRadius(0.5);
+  TreeHarness::Motion* start = planner->addStart(1.0, 0.2);
+  TreeHarness::Motion* corner = planner->addChild(start, 3.0, 0.2);
+  planner->addChild(corner, 9.0, 0.2, true);
+  const Eigen::Vector2d a(1.0, 0.2), b(3.0, 0.2), c(9.0, 0.2);
+  ompl::base::ScopedState<> state(scene.si);
+  int inside = 0, near_first = 0;
+  const int draws = 4000;
+  for (int i = 0; i < draws; ++i) {
+    const bool ok = planner->sampleNearPath(state.get());
+    const Eigen::Vector2d p(state[0], state[1]);
+    EXPECT_EQ(ok, scene.si->satisfiesBounds(state.get())) << p.transpose();
+    EXPECT_LE(std::min(distanceToSegment(p, a, b), distanceToSegment(p, b, c)), 0.5 + 1e-12) << p.transpose();
+    if (!ok) continue;
+    ++inside;
+    if (p.x() < 3.0) ++near_first;
+  }
+  // The path runs 0.2 m from the y = 0 bound: some samples fall outside and are refused.
+  EXPECT_GT(inside, draws / 2);
+  EXPECT_LT(inside, draws);
+  // x = 1 + 8u + dx with u uniform and dx symmetric (also given dy, which the bound cuts), so
+  // P(x < 3) = E[(2 - dx) / 8] = 1/4 exactly; ± 4 sigma.
+  const double expected = 0.25;
+  EXPECT_NEAR(static_cast<double>(near_first) / inside, expected, 4.0 * std::sqrt(0.25 * 0.75 / inside));
 }
 
 TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
@@ -336,7 +368,7 @@ TEST(PERRTstarParams, SetByNameThroughParamSet) {
   EXPECT_EQ(planner.getName(), "PERRTstar");
   auto& params = planner.params();
   for (const char* name : {"range", "goal_bias", "rewire_factor", "inflation_radius", "use_k_nearest",
-                           "informed_sampling", "number_sampling_attempts"})
+                           "informed_sampling", "number_sampling_attempts", "path_bias", "path_bias_radius"})
     EXPECT_TRUE(params.hasParam(name)) << name;
   EXPECT_FALSE(params.hasParam("tree_pruning"));
   EXPECT_FALSE(params.hasParam("delay_collision_checking"));
@@ -371,7 +403,8 @@ TEST(PERRTstarParams, OutOfRangeValuesAreClearErrors) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"goal_bias", "2"},        {"goal_bias", "-0.1"}, {"rewire_factor", "-1"}, {"rewire_factor", "0.5"},
       {"rewire_factor", "0"},    {"range", "-3"},       {"range", "-0.001"},     {"inflation_radius", "-1"},
-      {"number_sampling_attempts", "0"}, {"number_sampling_attempts", "1000001"}};
+      {"number_sampling_attempts", "0"}, {"number_sampling_attempts", "1000001"},
+      {"path_bias", "1"},        {"path_bias", "-0.1"}, {"path_bias_radius", "0"}, {"path_bias_radius", "-1"}};
   for (const char* name : {"PERRTstar", "PFRRTstar", "ProRRTstar"}) {
     const auto planner = ompl_layer::allocatePlanner(name, scene.si, ctx);
     auto& params = planner->params();

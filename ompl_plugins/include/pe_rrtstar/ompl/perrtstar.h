@@ -22,8 +22,9 @@ namespace pe_rrtstar::ompl_layer {
 
 /// PE-RRT* over a 2D (x, y) RealVectorStateSpace, metres.
 ///
-/// Each iteration samples (goal-biased; in the informed ellipse of the best cost once a
-/// solution exists), steers at most `range` metres from the nearest node, and estimates the
+/// Each iteration samples (goal-biased; once a solution exists, with probability
+/// `path_bias` uniformly within `path_bias_radius` of a point drawn uniformly along the best
+/// path, else in the informed ellipse of the best cost), steers at most `range` metres from the nearest node, and estimates the
 /// new 2D node with the planner's TerrainEstimator. An obstacle estimate triggers PurnBranch
 /// (every non-start node within `inflation_radius` metres (2D), or whose incoming edge
 /// passes that close, is removed with its whole subtree) and joins the ObstacleSet;
@@ -43,7 +44,8 @@ namespace pe_rrtstar::ompl_layer {
 /// lies outside their limits with an InputError naming planner, parameter and value):
 /// range [0, 10000] m (0: automatic), goal_bias [0, 1], rewire_factor [1, 2],
 /// use_k_nearest {0,1}, number_sampling_attempts [10, 100000], informed_sampling {0,1},
-/// inflation_radius [0, 10] m. Setters are order-independent.
+/// inflation_radius [0, 10] m, path_bias [0, 1), path_bias_radius (0, 100] m. Setters are
+/// order-independent.
 /// Progress properties: "best cost REAL", "iterations INTEGER", "obstacles INTEGER",
 /// "pruned nodes INTEGER". Reproducible under ompl::RNG::setSeed when the estimator is
 /// deterministic. clear() forgets the tree and the obstacles.
@@ -63,6 +65,19 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// Inflation radius r, metres, >= 0 (default 0.25). \throws InputError if negative.
   void setInflationRadius(double radius);
   double getInflationRadius() const { return inflation_radius_; }
+
+  /// Probability p of sampling near the best path once there is one, in [0, 1) (default
+  /// 0.5): the other samples stay informed or uniform, so RRT*'s asymptotic optimality is
+  /// kept. Near the path, RRT*'s rewiring moves its vertices onto cheaper ground far sooner
+  /// than samples spread over the whole ellipse do (docs/benchmarks.md). 0 is the paper's
+  /// Algorithm 1. \throws InputError outside [0, 1).
+  void setPathBias(double probability);
+  double getPathBias() const { return path_bias_; }
+  /// Radius, metres, of the disc around the point on the best path that a path-biased
+  /// sample is drawn from, finite and > 0 (default 1 m, about two robot lengths).
+  /// \throws InputError otherwise.
+  void setPathBiasRadius(double radius);
+  double getPathBiasRadius() const { return path_bias_radius_; }
 
   // These hide RRTstar's unchecked setters (which take any value: a negative range silently
   // means "automatic", a goal bias of 2 always samples the goal).
@@ -110,6 +125,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// cleared if none remains).
   void updateBestGoalMotion();
 
+  /// A state uniform in the path_bias_radius disc around a point uniform along the best
+  /// path (2D); false if it falls outside the space's bounds. \pre bestGoalMotion_ is set.
+  bool sampleNearBestPath(ompl::base::State* state);
+
  private:
   struct Scratch;
   void addStartMotions();
@@ -132,6 +151,8 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
   double inflation_radius_ = 0.25;
+  double path_bias_ = 0.5;
+  double path_bias_radius_ = 1.0;
   std::atomic<std::size_t> pruned_nodes_{0};
 };
 
