@@ -89,7 +89,8 @@ PlannerSummary benchmarkPlanner(const pe_rrtstar::PlanConfig& config, const Plan
   ompl::tools::Benchmark bench(ss, s.scene);
   bench.addPlanner(p.planner);
   pe_rrtstar::PathMetricsOptions metric_options;
-  metric_options.robot_radius = 0.5 * config.robot.width;
+  // The strip the padded box sweeps: what the body check keeps clear (the soak's radius).
+  metric_options.robot_radius = 0.5 * config.robot.width + config.robot.padding;
   bench.setPostRunEvent([&](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
     const auto pdef = ss.getProblemDefinition();
     run["estimation time REAL"] = std::to_string(p.estimator_seconds);

@@ -83,7 +83,8 @@ nlohmann::json trendJson(const pe_rrtstar::VegetationDepth& depth) {
 // gradient is the Surf-Plane's less slope·∇K.
 nlohmann::json tiltJson(const pe_rrtstar::TiltTrend& t) {
   if (t.contacts == 0) return nullptr;
-  return {{"slope", t.slope}, {"slope_variance", t.slope_variance}, {"contacts", t.contacts}};
+  return {{"slope", t.slope}, {"slope_variance", t.slope_variance}, {"radius", t.radius},
+          {"max_gradient", t.max_gradient}, {"contacts", t.contacts}};
 }
 
 nlohmann::json hyperJson(const pe_rrtstar::SPlaneEstimator& est) {

@@ -87,10 +87,11 @@ TiltTrend fitTiltTrend(const std::vector<Eigen::Vector2d>& density_gradient, con
   if (density_gradient.size() != tilt.size())
     throw InputError("tilt trend: " + std::to_string(density_gradient.size()) + " density gradients but " +
                      std::to_string(tilt.size()) + " tilts");
-  double gg = 0.0, gt = 0.0, tt = 0.0;
+  double gg = 0.0, gt = 0.0, tt = 0.0, longest = 0.0;
   for (std::size_t i = 0; i < tilt.size(); ++i) {
     if (!density_gradient[i].allFinite() || !tilt[i].allFinite())
       throw InputError("tilt trend: contact " + std::to_string(i) + " has a value that is not finite");
+    longest = std::max(longest, density_gradient[i].norm());
     gg += density_gradient[i].squaredNorm();
     gt += density_gradient[i].dot(tilt[i]);
     tt += tilt[i].squaredNorm();
@@ -103,6 +104,7 @@ TiltTrend fitTiltTrend(const std::vector<Eigen::Vector2d>& density_gradient, con
   const double residual_variance = std::max(0.0, tt - t.slope * gt) / static_cast<double>(2 * n - 1);
   t.slope_variance = residual_variance / gg;
   if (!(std::abs(t.slope) >= min_t * std::sqrt(t.slope_variance))) return {};
+  t.max_gradient = longest;
   t.contacts = n;
   return t;
 }
@@ -142,7 +144,7 @@ PlaneEstimate VegetationDepth::epPlane(const SurfPlane& surf) const {
   ep.var_roll *= angle_scale_.roll;
   ep.var_pitch *= angle_scale_.pitch;
   if (tilt_.contacts == 0) return ep;
-  const RollPitch rp = rollPitchFromGradient(gradientFromNormal(surf.normal) - tilt_.tilt(surf.density_gradient));
+  const RollPitch rp = rollPitchFromGradient(gradientFromNormal(surf.normal) - tilt_.tilt(surf.density_gradient, h));
   const double var_tilt = tilt_.slope_variance * surf.density_gradient.squaredNorm();
   ep.roll = rp.roll;
   ep.pitch = rp.pitch;

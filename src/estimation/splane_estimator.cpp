@@ -52,6 +52,13 @@ SPlaneEstimator::~SPlaneEstimator() = default;
 // tilt_trend, the Surf-Plane's ∇K_i and its tilt against the pose's ground plane; and, with
 // calibrate_angles, how much the Surf-Plane's angle variances understate its error against
 // the Pro-Plane there.
+TiltTrend SPlaneEstimator::boundedTiltTrend(const std::vector<Eigen::Vector2d>& density_gradients,
+                                            const std::vector<Eigen::Vector2d>& tilts) const {
+  TiltTrend trend = fitTiltTrend(density_gradients, tilts);
+  trend.radius = params_.surf.radius;  // the disc the Surf-Plane is fitted over
+  return trend;
+}
+
 void SPlaneEstimator::fitDepth() {
   const Eigen::MatrixXd xy = pro_->trainingInputs();
   const Eigen::MatrixXd y = pro_->trainingOutputs();
@@ -84,7 +91,7 @@ void SPlaneEstimator::fitDepth() {
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
   depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr,
                  angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd(),
-                 params_.tilt_trend ? fitTiltTrend(density_gradients, tilts) : TiltTrend{});
+                 params_.tilt_trend ? boundedTiltTrend(density_gradients, tilts) : TiltTrend{});
 }
 
 void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {

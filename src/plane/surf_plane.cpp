@@ -115,20 +115,98 @@ std::size_t requiredIterations(double inlier_ratio, double confidence, std::size
   return std::min(max_iterations, std::max(kMinIterations, static_cast<std::size_t>(std::min(n, 1e9))));
 }
 
+// A cell of a disc's bounding square clipped to the disc: its area (m²) and first and
+// second moments (m³, m⁴) about the disc's centre.
+struct ClippedCell {
+  double area = 0.0;
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  ClippedCell& operator+=(const ClippedCell& c) {
+    area += c.area;
+    first += c.first;
+    second += c.second;
+    return *this;
+  }
+};
+
+// The grid of side × side cells over a disc's bounding square (at least cell_size, at most
+// kMaxSide cells across), each clipped to the disc by 8 × 8 midpoint sampling. The clipping
+// depends on the radius and cell size only, so it is kept until they change.
+class DiscCells {
+ public:
+  static constexpr int kMaxSide = 64;
+
+  void prepare(double radius, double cell_size) {
+    const double cell = std::max(cell_size, 2.0 * radius / kMaxSide);
+    if (radius == radius_ && cell == cell_) return;
+    radius_ = radius;
+    cell_ = cell;
+    side_ = std::clamp(static_cast<int>(std::ceil(2.0 * radius / cell)), 1, kMaxSide);
+    clipped_.clear();  // filled on the first clipped()
+  }
+  int side() const { return side_; }
+  double cell() const { return cell_; }
+  double radius() const { return radius_; }
+  // Cell index of a point at (dx, dy) from the centre, clamped to the grid.
+  int indexOf(double dx, double dy) const {
+    const int ix = std::clamp(static_cast<int>(std::floor((dx + radius_) / cell_)), 0, side_ - 1);
+    const int iy = std::clamp(static_cast<int>(std::floor((dy + radius_) / cell_)), 0, side_ - 1);
+    return iy * side_ + ix;
+  }
+  const ClippedCell& clipped(std::size_t index) {
+    if (clipped_.empty()) clip();
+    return clipped_[index];
+  }
+
+ private:
+  void clip() {
+    constexpr int kSamples = 8;
+    const double step = cell_ / kSamples, weight = step * step;
+    clipped_.assign(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), ClippedCell{});
+    for (int iy = 0; iy < side_; ++iy) {
+      for (int ix = 0; ix < side_; ++ix) {
+        ClippedCell& out = clipped_[static_cast<std::size_t>(iy * side_ + ix)];
+        for (int sy = 0; sy < kSamples; ++sy) {
+          for (int sx = 0; sx < kSamples; ++sx) {
+            const Eigen::Vector2d p(-radius_ + ix * cell_ + (sx + 0.5) * step, -radius_ + iy * cell_ + (sy + 0.5) * step);
+            if (p.squaredNorm() > radius_ * radius_) continue;
+            out.area += weight;
+            out.first += weight * p;
+            out.second += weight * p * p.transpose();
+          }
+        }
+      }
+    }
+  }
+
+  int side_ = 1;
+  double cell_ = -1.0, radius_ = -1.0;
+  std::vector<ClippedCell> clipped_;  // by cell index; empty until first needed
+};
+
+// ∇K of SurfPlane::density_gradient from `points` points with first moment `first` about
+// the centre (m), and `covered`, the sum of the clipped cells that hold them: a density
+// ρ0 + g·p (points/m²) gives first − points·mean = spread·g, and ∇K = πr²g. Zero when the
+// covered part has no spread.
+Eigen::Vector2d gradientFromMoments(double points, const Eigen::Vector2d& first, const ClippedCell& covered,
+                                    double radius) {
+  if (!(covered.area > 0.0)) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d mean = covered.first / covered.area;
+  const Eigen::Matrix2d spread = covered.second - covered.area * mean * mean.transpose();  // m⁴
+  if (!(spread.determinant() > 1e-12 * spread.trace() * spread.trace())) return Eigen::Vector2d::Zero();
+  return M_PI * radius * radius * spread.ldlt().solve(first - points * mean);
+}
+
 // The disc's points binned by xy cell of its bounding square. A surface seen from above
 // has one height per (x, y), so RANSAC both draws its samples cell-first and scores
 // candidates by the cells their inliers cover: a trunk, whose many points stack over few
 // cells, then neither floods the samples nor outvotes the ground around it.
 class Footprint {
  public:
-  static constexpr int kMaxSide = 64;
-
   // Bins `pts`; the buffers keep their capacity from one build to the next.
   void build(const std::vector<Eigen::Vector3d>& pts, double radius, double cell_size) {
-    const double cell = std::max(cell_size, 2.0 * radius / kMaxSide);
-    cell_ = cell;
-    radius_ = radius;
-    side_ = std::clamp(static_cast<int>(std::ceil(2.0 * radius / cell)), 1, kMaxSide);
+    grid_.prepare(radius, cell_size);
+    side_ = grid_.side();
     xs_.clear();
     ys_.clear();
     zs_.clear();
@@ -138,9 +216,7 @@ class Footprint {
     cell_of_.reserve(pts.size());
     count_.assign(static_cast<std::size_t>(side_ * side_) + 1, 0);
     for (const auto& p : pts) {
-      const int ix = std::clamp(static_cast<int>(std::floor((p.x() + radius) / cell)), 0, side_ - 1);
-      const int iy = std::clamp(static_cast<int>(std::floor((p.y() + radius) / cell)), 0, side_ - 1);
-      cell_of_.push_back(static_cast<std::uint16_t>(iy * side_ + ix));
+      cell_of_.push_back(static_cast<std::uint16_t>(grid_.indexOf(p.x(), p.y())));
       ++count_[cell_of_.back() + 1];
     }
     for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
@@ -198,14 +274,13 @@ class Footprint {
   // offset from the map's) count as holes, which makes it noisier and, where points are
   // sparse, lower. Not spread to empty neighbours: spreading coverage one cell past the
   // map's edge moves the covered mean by a third of a cell, which the tilt trend turned
-  // into 26° RMS there (measured). Zero when the covered part has no spread.
+  // into 26° RMS there (measured).
   Eigen::Vector2d densityGradient(const Plane& plane, double overhead) {
-    clipCells();
     const FloatPlane f(plane);
     const float above = static_cast<float>(overhead * plane.n.z());  // as in medianCellDistance()
-    double points = 0.0, area = 0.0;
-    Eigen::Vector2d first = Eigen::Vector2d::Zero(), covered_first = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d covered_second = Eigen::Matrix2d::Zero();
+    double points = 0.0;
+    Eigen::Vector2d first = Eigen::Vector2d::Zero();
+    ClippedCell covered;
     for (const Span& s : occupied_) {
       std::size_t n = 0;
       for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
@@ -214,18 +289,10 @@ class Footprint {
         ++n;
       }
       if (n == 0) continue;
-      const ClippedCell& clipped = clipped_[s.cell];
       points += static_cast<double>(n);
-      area += clipped.area;
-      covered_first += clipped.first;
-      covered_second += clipped.second;
+      covered += grid_.clipped(s.cell);
     }
-    if (!(area > 0.0)) return Eigen::Vector2d::Zero();
-    const Eigen::Vector2d mean = covered_first / area;
-    const Eigen::Matrix2d spread = covered_second - area * mean * mean.transpose();  // m⁴
-    if (!(spread.determinant() > 1e-12 * spread.trace() * spread.trace())) return Eigen::Vector2d::Zero();
-    // Density ρ0 + g·p (points/m²) gives first − points·mean = spread·g; ∇K = πr²g.
-    return M_PI * radius_ * radius_ * spread.ldlt().solve(first - points * mean);
+    return gradientFromMoments(points, first, covered, grid_.radius());
   }
 
   // (footprint cells, inlier points) of the plane. Scored in float, branch-free: a
@@ -254,8 +321,8 @@ class Footprint {
     std::uint32_t size;
     std::uint32_t cell;  // iy * side_ + ix
   };
-  int side_ = 1;
-  double cell_ = 0.0, radius_ = 0.0;  // of the last build()
+  DiscCells grid_;  // of the last build()
+  int side_ = 1;    // grid_.side()
   std::vector<float> xs_, ys_, zs_;  // in cell order (members_'s)
   std::vector<std::uint16_t> cell_of_;
   std::vector<std::uint32_t> members_;  // point indices grouped by cell
@@ -264,40 +331,6 @@ class Footprint {
   std::vector<std::uint32_t> count_;   // build()'s counting sort
   std::vector<std::uint32_t> prefix_;  // score()'s running inlier count
   std::vector<float> cell_distances_, cell_medians_;  // medianCellDistance()'s
-
-  // A cell clipped to the disc: its area (m²) and first and second moments (m³, m⁴) about
-  // the query, by 8 × 8 midpoint sampling.
-  struct ClippedCell {
-    double area = 0.0;
-    Eigen::Vector2d first = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
-  };
-  std::vector<ClippedCell> clipped_;          // by cell index, for clipped_radius_ and clipped_cell_
-  double clipped_radius_ = -1.0, clipped_cell_ = -1.0;
-
-  // Fills clipped_ for the last build()'s grid; it depends on the radius and cell size only.
-  void clipCells() {
-    if (clipped_radius_ == radius_ && clipped_cell_ == cell_) return;  // side_ follows from both
-    constexpr int kSamples = 8;
-    const double step = cell_ / kSamples, weight = step * step;
-    clipped_.assign(static_cast<std::size_t>(side_ * side_), ClippedCell{});
-    for (int iy = 0; iy < side_; ++iy) {
-      for (int ix = 0; ix < side_; ++ix) {
-        ClippedCell& out = clipped_[static_cast<std::size_t>(iy * side_ + ix)];
-        for (int sy = 0; sy < kSamples; ++sy) {
-          for (int sx = 0; sx < kSamples; ++sx) {
-            const Eigen::Vector2d p(-radius_ + ix * cell_ + (sx + 0.5) * step, -radius_ + iy * cell_ + (sy + 0.5) * step);
-            if (p.squaredNorm() > radius_ * radius_) continue;
-            out.area += weight;
-            out.first += weight * p;
-            out.second += weight * p * p.transpose();
-          }
-        }
-      }
-    }
-    clipped_radius_ = radius_;
-    clipped_cell_ = cell_;
-  }
 
   static float median(float* v, std::size_t n) {  // the upper median of v[0, n), reordered
     // Most cells hold one to three returns: those without a selection.
@@ -352,6 +385,9 @@ struct SurfPlaneWorkspace::Buffers {
   std::vector<Eigen::Vector3f> cylinder;  // the map's points of the queried cylinder
   std::vector<Eigen::Vector3d> centred;   // the same, centred on the query, in double
   Footprint footprint;
+  std::vector<Eigen::Vector3f> wide;   // the map's points of the wider gradient disc
+  DiscCells wide_cells;                // its grid (its own clip cache: the radius differs)
+  std::vector<std::uint8_t> wide_covered;  // by cell: holds a point that is not overhead
 };
 
 SurfPlaneWorkspace::SurfPlaneWorkspace() : buffers_(std::make_unique<Buffers>()) {}
@@ -373,6 +409,8 @@ void SurfPlaneOptions::validate() const {
   if (!(overhead_clearance > 0.0)) invalid("overhead_clearance", overhead_clearance, "must be > 0 m");
   if (!(refine_sigmas >= 0.0) || !std::isfinite(refine_sigmas))
     invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
+  if (!(gradient_radius_factor >= 1.0) || !std::isfinite(gradient_radius_factor))
+    invalid("gradient_radius_factor", gradient_radius_factor, "must be finite and >= 1");
 }
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
@@ -381,8 +419,10 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   return fitSurfPlane(points, x, y, options, seed, workspace);
 }
 
-SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
-                       const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
+namespace {
+
+SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double y, const SurfPlaneOptions& options,
+                   std::uint64_t seed, SurfPlaneWorkspace::Buffers& buffers, bool measure_gradient) {
   SurfPlane result;
   result.points = points.size();
   result.center = {x, y, 0.0};
@@ -394,7 +434,6 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   for (const auto& p : points) z0 += p.z();
   z0 /= static_cast<double>(points.size());
   const Eigen::Vector3d offset(x, y, z0);
-  SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
   std::vector<Eigen::Vector3d>& pts = buffers.centred;
   pts.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) pts[i] = points[i].cast<double>() - offset;
@@ -445,8 +484,43 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
-  result.density_gradient = buffers.footprint.densityGradient(plane, options.overhead_clearance);
+  if (measure_gradient) result.density_gradient = buffers.footprint.densityGradient(plane, options.overhead_clearance);
   return result;
+}
+
+// ∇K over `points` (the map's, local frame: the disc of radius `wide` about `plane`'s
+// centre) with `plane`'s overhead rule, as Footprint::densityGradient but in one pass (no
+// binning of the points, only of the cells they cover), scaled to the fit's disc: for a
+// linear density the gradient of the count grows with the disc's area.
+Eigen::Vector2d widerDensityGradient(const std::vector<Eigen::Vector3f>& points, const SurfPlane& plane, double wide,
+                                     const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
+  DiscCells& cells = buffers.wide_cells;
+  cells.prepare(wide, options.inlier_threshold);
+  std::vector<std::uint8_t>& covered_cells = buffers.wide_covered;
+  covered_cells.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), 0);
+  const Eigen::Vector3d& n = plane.normal;
+  const double above = options.overhead_clearance * n.z();  // signed distance of "overhead"
+  double count = 0.0;
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - plane.center;
+    if (!(n.dot(d) <= above)) continue;
+    first += d.head<2>();
+    count += 1.0;
+    covered_cells[static_cast<std::size_t>(cells.indexOf(d.x(), d.y()))] = 1;
+  }
+  ClippedCell covered;
+  for (std::size_t c = 0; c < covered_cells.size(); ++c)
+    if (covered_cells[c] != 0) covered += cells.clipped(c);
+  const double shrink = (options.radius * options.radius) / (wide * wide);
+  return shrink * gradientFromMoments(count, first, covered, wide);
+}
+
+}  // namespace
+
+SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
+                       const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
+  return fitPlane(points, x, y, options, seed, workspace.buffers(), true);
 }
 
 SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options)
@@ -460,12 +534,29 @@ SurfPlane SurfPlaneFitter::fit(double x, double y) const {
 }
 
 SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace) const {
-  std::vector<Eigen::Vector3f>& cylinder = workspace.buffers().cylinder;
+  SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
+  std::vector<Eigen::Vector3f>& cylinder = buffers.cylinder;
   cylinder.clear();
-  map_.cylinderQuery(x, y, options_.radius, cylinder);
   const Eigen::Vector3d& o = map_.origin();
   const std::uint64_t seed = mixSeed(mixSeed(options_.seed, bitsOf(x)), bitsOf(y));
-  SurfPlane plane = fitSurfPlane(cylinder, x - o.x(), y - o.y(), options_, seed, workspace);
+  const double wide = options_.gradient_radius_factor * options_.radius;
+  if (!(wide > options_.radius)) {
+    map_.cylinderQuery(x, y, options_.radius, cylinder);
+    SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, true);
+    plane.center += o;
+    return plane;
+  }
+  // One query of the wider disc; the fit takes its points within the plane radius.
+  buffers.wide.clear();
+  map_.cylinderQuery(x, y, wide, buffers.wide);
+  const float lx = static_cast<float>(x - o.x()), ly = static_cast<float>(y - o.y());
+  const float r2 = static_cast<float>(options_.radius * options_.radius);
+  for (const auto& p : buffers.wide) {
+    const float dx = p.x() - lx, dy = p.y() - ly;
+    if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
+  }
+  SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, false);
+  if (plane.valid()) plane.density_gradient = widerDensityGradient(buffers.wide, plane, wide, options_, buffers);
   plane.center += o;
   return plane;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace pe_rrtstar::study {
 namespace {
@@ -70,6 +71,8 @@ TEST_P(AccuracyOnPreset, TiltTrendDoesNotReadTheMapEdgeAsATilt) {
   const std::vector<double> e = mapEdgeAngleErrors(GetParam(), 1, {EstimatorParameters{}, without});
   ASSERT_EQ(e.size(), 2u);
   ASSERT_TRUE(std::isfinite(e[0]) && std::isfinite(e[1]));
+  std::cout << "  " << GetParam() << ", within 0.1 m of the map's edge: fused angle RMSE " << e[0] * 180 / M_PI
+            << " deg with the tilt trend, " << e[1] * 180 / M_PI << " deg without\n";
   EXPECT_LT(e[0], 1.5 * e[1]) << "with " << e[0] * 180 / M_PI << " deg, without " << e[1] * 180 / M_PI << " deg";
 }
 

@@ -91,7 +91,7 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
   // without the switch.
   ASSERT_TRUE(j["depth"].contains("tilt_trend"));
   if (!j["depth"]["tilt_trend"].is_null())
-    for (const char* k : {"slope", "slope_variance", "contacts"}) EXPECT_TRUE(j["depth"]["tilt_trend"].contains(k)) << k;
+    for (const char* k : {"slope", "slope_variance", "radius", "max_gradient", "contacts"}) EXPECT_TRUE(j["depth"]["tilt_trend"].contains(k)) << k;
   const auto untilted = perrt("estimate " + inputs() + " --set tilt_trend=0 --out '" + path("e4.csv") +
                               "' --hyper-out '" + path("h4.json") + "'");
   ASSERT_EQ(untilted.exit_code, 0) << untilted.err;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace pe_rrtstar {
 namespace {
 
@@ -44,6 +46,8 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_FALSE(p.tilt_trend);
   p.set("refine_sigmas", "3");
   EXPECT_DOUBLE_EQ(p.surf.refine_sigmas, 3.0);
+  p.set("gradient_radius_factor", "2");
+  EXPECT_DOUBLE_EQ(p.surf.gradient_radius_factor, 2.0);
 }
 
 TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
@@ -83,6 +87,14 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
   p = {};
   p.set("refine_sigmas", "-2.5");
   EXPECT_THROW(p.validate(), InputError);
+  p = {};
+  p.set("gradient_radius_factor", "0.5");
+  try {
+    p.validate();
+    ADD_FAILURE() << "gradient_radius_factor 0.5 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gradient_radius_factor"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -37,7 +37,24 @@ TEST(TiltTrend, RecoversTheSlopeAndItsVariance) {
   double gg = 0.0;
   for (const auto& g : d.gradient) gg += g.squaredNorm();
   EXPECT_NEAR(t.slope_variance, 0.03 * 0.03 / gg, 0.2 * 0.03 * 0.03 / gg);
-  EXPECT_TRUE(t.tilt(Eigen::Vector2d(100.0, -200.0)).isApprox(t.slope * Eigen::Vector2d(100.0, -200.0)));
+  EXPECT_TRUE(t.tilt(Eigen::Vector2d(100.0, -200.0), 0.0).isApprox(t.slope * Eigen::Vector2d(100.0, -200.0)))
+      << "no radius: no bound";
+}
+
+// A layer of depth H over a disc of radius r cannot tilt by more than H/r and stay above
+// the ground; within that the line applies unchanged.
+TEST(TiltTrend, TheDepthOverTheRadiusBoundsTheTilt) {
+  TiltTrend t;
+  t.slope = 4e-4;
+  t.radius = 0.15;
+  t.contacts = 100;
+  const Eigen::Vector2d g(3000.0, -1000.0), line = 4e-4 * g;  // |line| = 1.265
+  EXPECT_TRUE(t.tilt(g, 1.0).isApprox(line));                  // bound 6.7: not reached
+  const Eigen::Vector2d bounded = t.tilt(g, 0.06);             // bound 0.4
+  EXPECT_NEAR(bounded.norm(), 0.4, 1e-12);
+  EXPECT_NEAR(bounded.normalized().dot(line.normalized()), 1.0, 1e-12) << "same direction";
+  EXPECT_EQ(t.tilt(g, -0.05), Eigen::Vector2d::Zero()) << "a negative depth is none";
+  EXPECT_EQ(t.tilt(g, 0.0), Eigen::Vector2d::Zero());
 }
 
 // A ∇K measured with noise of the same spread as its signal: least squares halves the slope
@@ -60,7 +77,7 @@ TEST(TiltTrend, NoTrendWithoutEvidence) {
   const std::vector<Eigen::Vector2d> zero(50, Eigen::Vector2d::Zero());
   const TiltTrend flat = fitTiltTrend(zero, d.tilt);  // a uniform density says nothing
   EXPECT_EQ(flat.contacts, 0u);
-  EXPECT_EQ(flat.tilt(Eigen::Vector2d(300.0, 0.0)), Eigen::Vector2d::Zero());
+  EXPECT_EQ(flat.tilt(Eigen::Vector2d(300.0, 0.0), 1.0), Eigen::Vector2d::Zero());
   int fitted = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const TiltData noise = tiltData(60, 0.0, 0.05, seed);
@@ -113,6 +130,20 @@ TEST(TiltTrend, EpPlaneTakesTheTiltOffTheSurfPlane) {
   EXPECT_EQ(b.pitch, surf.pitch);
   EXPECT_EQ(b.var_roll, surf.var_roll);
   EXPECT_EQ(a.z, b.z) << "the tilt moves the angles only";
+
+  // The same with the bound of a 0.15 m disc and a gradient whose line would tilt by more
+  // than the predicted depth allows: the correction is shortened to depth / r.
+  tilt.radius = 0.15;
+  const VegetationDepth bounded(xy, depth, noise, GpFitOptions{}, nullptr, {}, {}, tilt);
+  surf.density_gradient = 10.0 * density;
+  const PlaneEstimate c = bounded.epPlane(surf);
+  const double h = surf.z() - c.z;  // the predicted depth there, about 0.1 m
+  ASSERT_GT(h, 0.05);
+  const Eigen::Vector2d line = 4e-4 * surf.density_gradient;
+  ASSERT_GT(line.norm(), h / 0.15);
+  const RollPitch short_want = rollPitchFromGradient(g - line * ((h / 0.15) / line.norm()));
+  EXPECT_NEAR(c.roll, short_want.roll, 1e-12);
+  EXPECT_NEAR(c.pitch, short_want.pitch, 1e-12);
 }
 
 }  // namespace

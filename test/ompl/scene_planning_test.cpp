@@ -41,9 +41,12 @@ using pe_rrtstar::PathMetrics;
 constexpr double kResolution = 0.04;
 constexpr double kSize = 20.0;
 // Runs are bounded by iterations, not seconds, so that a loaded machine cannot change a
-// result: 300 iterations take about 1 s on this machine unloaded (bench_planner measures
-// the time). The 60 s bound only stops a runaway.
-constexpr unsigned kIterations = 300;
+// result: 500 iterations take well under 1 s on these 20 m scenes at 4 cm (bench_planner
+// measures the time on the 30 m hillside: about 370 iterations a second without the path
+// bias, twice as many with it). The 60 s bound only stops a runaway. 300 iterations left
+// garden seed 2 without an exact path in this suite's RNG sequence once the sixth session's
+// estimator changed it (`perrt plan` on that scene at 0.5 s: 8 of 8 seeds exact).
+constexpr unsigned kIterations = 500;
 constexpr double kRunawaySeconds = 60.0;
 
 // One generated scene with its map and ground truth, shared by the tests.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 namespace pe_rrtstar {
 namespace {
@@ -178,6 +179,11 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   o = {};
   o.refine_sigmas = INFINITY;
   expectInvalid(o, "refine_sigmas");
+  o = {};
+  o.gradient_radius_factor = 0.5;
+  expectInvalid(o, "gradient_radius_factor");
+  o.gradient_radius_factor = NAN;
+  expectInvalid(o, "gradient_radius_factor");
 }
 
 // Returns in 2 cm cells (one jittered point each, like a voxelised map) over a 0.6 m square
@@ -224,16 +230,65 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
   EXPECT_GT(sum.x() / seeds, 0.8 * expected);
   EXPECT_LT(std::abs(sum.y() / seeds), 0.1 * expected);
   EXPECT_LT((uniform_sum / seeds).norm(), 0.1 * expected);
-  Eigen::Vector2d edge_sum = Eigen::Vector2d::Zero();
-  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-    auto pts = layer(0.1, 0.0, [](double) { return 2.5; }, 0.0, 0.005, seed);
-    pts.erase(std::remove_if(pts.begin(), pts.end(), [](const Eigen::Vector3d& p) { return p.x() > 0.05; }),
-              pts.end());  // the map ends at x = 0.05
-    const SurfPlane edge = fitAt(pts, 0, 0);
-    ASSERT_TRUE(edge.valid());
-    edge_sum += edge.density_gradient;
+  // The map ends at x = 0.05 (on a cell boundary of the fit's grid) or 0.06 (inside a cell,
+  // which then counts as covered though it is partly empty); the fit's own disc and the
+  // wider default one. Measured: 0.03 / 0.10 and 0.25 / 0.14 of `expected`, against 1.17
+  // and 1.07 for the plain first moment 4 Σ p_k / r² over the fit's disc (computed below).
+  SurfPlaneOptions own;
+  own.gradient_radius_factor = 1.0;
+  for (const double end : {0.05, 0.06}) {
+    for (const SurfPlaneOptions& o : {own, SurfPlaneOptions{}}) {
+      Eigen::Vector2d edge_sum = Eigen::Vector2d::Zero(), plain_sum = Eigen::Vector2d::Zero();
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        auto pts = layer(0.1, 0.0, [](double) { return 2.5; }, 0.0, 0.005, seed);
+        pts.erase(std::remove_if(pts.begin(), pts.end(), [end](const Eigen::Vector3d& p) { return p.x() > end; }),
+                  pts.end());
+        const SurfPlane edge = fitAt(pts, 0, 0, o);
+        ASSERT_TRUE(edge.valid());
+        edge_sum += edge.density_gradient;
+        for (const auto& p : pts)
+          if (p.head<2>().norm() <= 0.15) plain_sum += 4.0 * p.head<2>() / (0.15 * 0.15);
+      }
+      std::cout << "map edge at x = " << end << ", gradient_radius_factor " << o.gradient_radius_factor
+                << ": mean |dK| " << (edge_sum / seeds).norm() / expected << " of the linear layer's, plain moment "
+                << (plain_sum / seeds).norm() / expected << "\n";
+      EXPECT_LT((edge_sum / seeds).norm(), 0.3 * expected) << "the map's edge is not a change of density";
+      EXPECT_LT((edge_sum / seeds).norm(), 0.3 * (plain_sum / seeds).norm());
+    }
   }
-  EXPECT_LT((edge_sum / seeds).norm(), 0.1 * expected) << "the map's edge is not a change of density";
+}
+
+// The fitter measures ∇K over a disc gradient_radius_factor times wider and scales it to
+// the fit's disc: the same mean on a linear density, with the noise about (1/1.5)² as
+// large at 1.5 (a gradient's noise falls as the disc's radius squared).
+TEST(SurfPlane, AWiderGradientDiscKeepsTheMeanAndLowersTheNoise) {
+  SurfPlaneOptions own;
+  own.gradient_radius_factor = 1.0;
+  const SurfPlaneOptions wide;  // the default, 1.5
+  ASSERT_DOUBLE_EQ(wide.gradient_radius_factor, 1.5);
+  const int seeds = 20;
+  Eigen::Vector2d sum_own = Eigen::Vector2d::Zero(), sum_wide = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> g_own, g_wide;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    const auto pts = layer(0.1, 0.0, [](double x) { return 2.5 + 5.0 * x; }, 0.0, 0.005, seed);
+    const SurfPlane a = fitAt(pts, 0, 0, own), b = fitAt(pts, 0, 0, wide);
+    ASSERT_TRUE(a.valid() && b.valid());
+    EXPECT_EQ(a.normal, b.normal) << "the fit itself does not change";
+    g_own.push_back(a.density_gradient);
+    g_wide.push_back(b.density_gradient);
+    sum_own += a.density_gradient;
+    sum_wide += b.density_gradient;
+  }
+  const Eigen::Vector2d mean_own = sum_own / seeds, mean_wide = sum_wide / seeds;
+  const double expected = M_PI * 0.15 * 0.15 * 5.0 / (0.02 * 0.02);
+  EXPECT_NEAR(mean_wide.x(), mean_own.x(), 0.15 * expected);
+  EXPECT_GT(mean_wide.x(), 0.8 * expected);
+  double var_own = 0.0, var_wide = 0.0;
+  for (int i = 0; i < seeds; ++i) {
+    var_own += (g_own[i] - mean_own).squaredNorm();
+    var_wide += (g_wide[i] - mean_wide).squaredNorm();
+  }
+  EXPECT_LT(std::sqrt(var_wide), 0.7 * std::sqrt(var_own)) << "expected about 0.44";
 }
 
 // Returns scattered over a few centimetres below the top, as in grass: the final fit over a

@@ -8,6 +8,10 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -65,13 +69,28 @@ DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& 
 /// grows taller across the disc, its top rises and the points crowd on that side. Because
 /// ∇K is itself noisy, the least-squares slope is shrunk toward 0 by that noise (regression
 /// dilution), which is the slope that best predicts the tilt from a noisy ∇K.
+///
+/// The tilt is bounded by the vegetation's depth: a layer of depth Ĥ at the centre whose
+/// height changes linearly across the Surf-Plane's disc of radius r stays above the
+/// ground only if its gradient is at most Ĥ/r. At the sharp edge of a grass patch, or
+/// beside a bush, ∇K can be several times any seen along the drive while the Surf-Plane,
+/// fitted to one of the two levels, is hardly tilted; the unbounded line turned such spots
+/// into 50–70° slopes and flagged them as obstacles (measured, docs/accuracy.md).
 struct TiltTrend {
   double slope = 0.0;           ///< m/m per point/m (ideally DepthTrend::slope, m per point).
   double slope_variance = 0.0;  ///< Variance of the slope from the residuals, (m/m per point/m)².
+  double max_gradient = 0.0;    ///< Longest ∇K among the contacts, points/m (for the record).
+  double radius = std::numeric_limits<double>::infinity();  ///< r of the bound, m (∞: none).
   std::size_t contacts = 0;     ///< 0: no trend (no correction).
 
-  /// The Surf-Plane's tilt against the ground at density gradient `g`, m/m.
-  Eigen::Vector2d tilt(const Eigen::Vector2d& g) const { return slope * g; }
+  /// The Surf-Plane's tilt against the ground at density gradient `g` where the
+  /// vegetation is `depth` metres deep (a negative depth counts as 0), m/m.
+  Eigen::Vector2d tilt(const Eigen::Vector2d& g, double depth) const {
+    const Eigen::Vector2d t = slope * g;
+    if (!std::isfinite(radius)) return t;
+    const double bound = std::max(0.0, depth) / radius, length = t.norm();
+    return length > bound ? Eigen::Vector2d(t * (bound / length)) : t;
+  }
 };
 
 /// TiltTrend of the tilt errors `tilt` (∇z_Surf − ∇z_ground at the contacts, m/m) in the

@@ -33,6 +33,11 @@ struct SurfPlaneOptions {
   /// cell's median distance), clamped to [inlier_threshold, 4 inlier_threshold]; 0 keeps
   /// the RANSAC band, inlier_threshold.
   double refine_sigmas = 2.5;
+  /// SurfPlaneFitter::fit measures density_gradient over the map's points within this many
+  /// times `radius` (>= 1; 1: the fit's own points). The gradient's noise falls about as
+  /// (disc radius)⁻², and vegetation height changes over metres. fitSurfPlane() measures it
+  /// over the points it is given.
+  double gradient_radius_factor = 1.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
 
   /// \throws InputError naming the first invalid field and its value.
@@ -67,7 +72,9 @@ struct SurfPlane {
   /// radius r this is 4 Σ_k (x_k − x, y_k − y) / r², exact for a density linear across it;
   /// a disc reaching past the map's edge or into a hole reads no gradient from its missing
   /// side. Cells empty by chance count as holes, which lowers it where points are sparse
-  /// (11% on the unit test's layer). 0 on a uniform density.
+  /// (11% on the unit test's layer). 0 on a uniform density. SurfPlaneFitter::fit
+  /// measures it over a disc gradient_radius_factor times larger, with this plane's
+  /// overhead rule, and scales it to this disc's K.
   Eigen::Vector2d density_gradient = Eigen::Vector2d::Zero();
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }
