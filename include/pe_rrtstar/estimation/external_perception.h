@@ -10,9 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
