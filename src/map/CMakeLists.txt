@@ -3,4 +3,5 @@ target_sources(pe_rrtstar_core PRIVATE
   cloud_file_reader.cpp
   cloud_header_check.cpp
   cloud_file_writer.cpp
+  floor_grid.cpp
   point_cloud_map.cpp)

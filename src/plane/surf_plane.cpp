@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <cstring>
 #include <sstream>
@@ -145,7 +146,6 @@ class DiscCells {
     clipped_.clear();  // filled on the first clipped()
   }
   int side() const { return side_; }
-  double cell() const { return cell_; }
   double radius() const { return radius_; }
   // Cell index of a point at (dx, dy) from the centre, clamped to the grid.
   int indexOf(double dx, double dy) const {
@@ -411,6 +411,8 @@ void SurfPlaneOptions::validate() const {
     invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
   if (!(gradient_radius_factor >= 1.0) || !std::isfinite(gradient_radius_factor))
     invalid("gradient_radius_factor", gradient_radius_factor, "must be finite and >= 1");
+  if (!(floor_window >= 0.0) || !std::isfinite(floor_window))
+    invalid("floor_window", floor_window, "must be finite and >= 0 m (0: off)");
 }
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
@@ -526,6 +528,8 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
 SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options)
     : map_(map), options_(options) {
   options_.validate();
+  if (options_.floor_window > 0.0 && std::isfinite(options_.overhead_clearance))
+    floor_.emplace(map_.local(), options_.floor_window);
 }
 
 SurfPlane SurfPlaneFitter::fit(double x, double y) const {
@@ -539,24 +543,32 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
   cylinder.clear();
   const Eigen::Vector3d& o = map_.origin();
   const std::uint64_t seed = mixSeed(mixSeed(options_.seed, bitsOf(x)), bitsOf(y));
+  const float lx = static_cast<float>(x - o.x()), ly = static_cast<float>(y - o.y());
+  // Points this high above the lowest return nearby are overhead (infinite: keep all).
+  const float ceiling =
+      floor_ ? floor_->lowestNear(lx, ly) + static_cast<float>(options_.overhead_clearance)
+             : std::numeric_limits<float>::infinity();
+  const auto overhead = [ceiling](const Eigen::Vector3f& p) { return !(p.z() <= ceiling); };
   const double wide = options_.gradient_radius_factor * options_.radius;
   if (!(wide > options_.radius)) {
     map_.cylinderQuery(x, y, options_.radius, cylinder);
+    cylinder.erase(std::remove_if(cylinder.begin(), cylinder.end(), overhead), cylinder.end());
     SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, true);
     plane.center += o;
     return plane;
   }
   // One query of the wider disc; the fit takes its points within the plane radius.
-  buffers.wide.clear();
-  map_.cylinderQuery(x, y, wide, buffers.wide);
-  const float lx = static_cast<float>(x - o.x()), ly = static_cast<float>(y - o.y());
+  std::vector<Eigen::Vector3f>& around = buffers.wide;
+  around.clear();
+  map_.cylinderQuery(x, y, wide, around);
+  around.erase(std::remove_if(around.begin(), around.end(), overhead), around.end());
   const float r2 = static_cast<float>(options_.radius * options_.radius);
-  for (const auto& p : buffers.wide) {
+  for (const auto& p : around) {
     const float dx = p.x() - lx, dy = p.y() - ly;
     if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
   }
   SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, false);
-  if (plane.valid()) plane.density_gradient = widerDensityGradient(buffers.wide, plane, wide, options_, buffers);
+  if (plane.valid()) plane.density_gradient = widerDensityGradient(around, plane, wide, options_, buffers);
   plane.center += o;
   return plane;
 }

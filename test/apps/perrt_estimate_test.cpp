@@ -90,8 +90,11 @@ TEST_F(PerrtEstimate, WritesOneRowPerQueryWithTheDocumentedHeader) {
   // tilt_trend: an object when its slope passed the significance test, else null; never
   // without the switch.
   ASSERT_TRUE(j["depth"].contains("tilt_trend"));
-  if (!j["depth"]["tilt_trend"].is_null())
-    for (const char* k : {"slope", "slope_variance", "radius", "max_gradient", "contacts"}) EXPECT_TRUE(j["depth"]["tilt_trend"].contains(k)) << k;
+  if (!j["depth"]["tilt_trend"].is_null()) {
+    for (const char* k : {"slope", "slope_variance", "radius", "max_gradient", "contacts"}) {
+      EXPECT_TRUE(j["depth"]["tilt_trend"].contains(k)) << k;
+    }
+  }
   const auto untilted = perrt("estimate " + inputs() + " --set tilt_trend=0 --out '" + path("e4.csv") +
                               "' --hyper-out '" + path("h4.json") + "'");
   ASSERT_EQ(untilted.exit_code, 0) << untilted.err;

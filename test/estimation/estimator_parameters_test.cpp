@@ -48,6 +48,8 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_DOUBLE_EQ(p.surf.refine_sigmas, 3.0);
   p.set("gradient_radius_factor", "2");
   EXPECT_DOUBLE_EQ(p.surf.gradient_radius_factor, 2.0);
+  p.set("floor_window", "0");
+  EXPECT_DOUBLE_EQ(p.surf.floor_window, 0.0);
 }
 
 TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {

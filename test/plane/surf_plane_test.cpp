@@ -180,6 +180,11 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   o.refine_sigmas = INFINITY;
   expectInvalid(o, "refine_sigmas");
   o = {};
+  o.floor_window = -0.5;
+  expectInvalid(o, "floor_window");
+  o.floor_window = NAN;
+  expectInvalid(o, "floor_window");
+  o = {};
   o.gradient_radius_factor = 0.5;
   expectInvalid(o, "gradient_radius_factor");
   o.gradient_radius_factor = NAN;
@@ -289,6 +294,29 @@ TEST(SurfPlane, AWiderGradientDiscKeepsTheMeanAndLowersTheNoise) {
     var_wide += (g_wide[i] - mean_wide).squaredNorm();
   }
   EXPECT_LT(std::sqrt(var_wide), 0.7 * std::sqrt(var_own)) << "expected about 0.44";
+}
+
+// Inside a trunk the map has no ground, only the canopy 4 m up: measured from the lowest
+// return nearby (outside the trunk) the canopy is overhead, so there is no surface; without
+// the floor (floor_window 0) the fit took the canopy for a surface.
+TEST(SurfPlane, InsideATrunkTheCanopyIsOverheadAndThereIsNoSurface) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& p : test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.1, 0.0))
+    if (p.head<2>().norm() > 0.35) pts.push_back(p);
+  for (const auto& p : test::tiltedPlane(0.0, 0.0, 1.0, 0.04, 4.0, 0.0, 0.0, 0.1, 3)) pts.push_back(p);
+  SurfPlaneOptions no_floor;
+  no_floor.floor_window = 0.0;
+  const SurfPlane canopy = fitAt(pts, 0.05, 0.0, no_floor);
+  ASSERT_TRUE(canopy.valid());
+  EXPECT_GT(canopy.z(), 3.0);
+  const SurfPlane inside = fitAt(pts, 0.05, 0.0);
+  EXPECT_FALSE(inside.valid());
+  EXPECT_EQ(inside.status, SurfPlaneStatus::kTooFewPoints);
+  // Beside the trunk, under the same canopy, the ground is found as before.
+  const SurfPlane beside = fitAt(pts, 0.6, 0.0), beside_no_floor = fitAt(pts, 0.6, 0.0, no_floor);
+  ASSERT_TRUE(beside.valid() && beside_no_floor.valid());
+  EXPECT_NEAR(beside.z(), 0.06, 0.01);
+  EXPECT_NEAR(beside.z(), beside_no_floor.z(), 1e-3) << "the canopy was overhead of the ground's plane anyway";
 }
 
 // Returns scattered over a few centimetres below the top, as in grass: the final fit over a

@@ -2,6 +2,7 @@
 /// \file
 /// The Surf-Plane (paper IV-C.2): a robust plane fitted to the map points around a location.
 
+#include "pe_rrtstar/map/floor_grid.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/plane/orientation.h"
 
@@ -10,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -38,6 +40,13 @@ struct SurfPlaneOptions {
   /// (disc radius)⁻², and vegetation height changes over metres. fitSurfPlane() measures it
   /// over the points it is given.
   double gradient_radius_factor = 1.5;
+  /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
+  /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
+  /// Inside a trunk the map holds only the canopy, metres up: with the floor taken outside
+  /// the trunk, such a disc has no surface instead of a plane in the canopy. It must exceed
+  /// the thickest trunk's radius; ground steeper than about 55° over that distance would
+  /// lose points.
+  double floor_window = 0.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
 
   /// \throws InputError naming the first invalid field and its value.
@@ -139,6 +148,7 @@ class SurfPlaneFitter {
  private:
   const PointCloudMap& map_;
   SurfPlaneOptions options_;
+  std::optional<FloorGrid> floor_;  // with floor_window > 0
 };
 
 }  // namespace pe_rrtstar

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// The lowest map return near each location, for telling what is overhead.
+
+#include "pe_rrtstar/map/grid_index_2d.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace pe_rrtstar {
+
+/// The lowest return within about `window` metres of a location: a grid of window/2 cells
+/// over the points' extent, each holding the lowest z of the returns in the 5 × 5 block of
+/// cells centred on it, so that lowestNear(x, y) looks at least `window` and at most
+/// 1.5 `window` along each axis from (x, y). In the points' (local) frame, metres.
+///
+/// Inside a trunk a LiDAR sees no ground, only the canopy metres above: a Surf-Plane there
+/// fits the canopy. Measured from the lowest return nearby, which lies outside the trunk
+/// when `window` exceeds its radius, the canopy is overhead.
+class FloorGrid {
+ public:
+  /// \throws InputError if window is not finite and > 0.
+  FloorGrid(const GridIndex2D& points, double window);
+
+  /// Lowest z near local (x, y); +infinity where the block holds no return or (x, y) is
+  /// outside the grid.
+  float lowestNear(float x, float y) const;
+
+  double window() const { return window_; }
+
+ private:
+  double window_;
+  float cell_ = 1.0f, inv_cell_ = 1.0f;
+  Eigen::Vector2f lower_ = Eigen::Vector2f::Zero();
+  std::int64_t nx_ = 0, ny_ = 0;
+  std::vector<float> lowest_;  // by cell, row-major: the 5 × 5 block's minimum
+};
+
+}  // namespace pe_rrtstar

@@ -1,0 +1,63 @@
+#include "pe_rrtstar/map/floor_grid.h"
+
+#include "pe_rrtstar/common/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pe_rrtstar {
+namespace {
+
+constexpr std::int64_t kReach = 2;  // cells on each side: a 5 × 5 block
+
+// In-place running minimum over 2·kReach + 1 neighbours along one axis of a row-major grid.
+void minimumAlong(std::vector<float>& v, std::int64_t nx, std::int64_t ny, bool along_x) {
+  const std::int64_t n = along_x ? nx : ny, lines = along_x ? ny : nx;
+  std::vector<float> line(static_cast<std::size_t>(n));
+  for (std::int64_t l = 0; l < lines; ++l) {
+    const auto at = [&](std::int64_t i) -> float& {
+      return v[static_cast<std::size_t>(along_x ? l * nx + i : i * nx + l)];
+    };
+    for (std::int64_t i = 0; i < n; ++i) line[static_cast<std::size_t>(i)] = at(i);
+    for (std::int64_t i = 0; i < n; ++i) {
+      float m = std::numeric_limits<float>::infinity();
+      for (std::int64_t j = std::max<std::int64_t>(0, i - kReach); j <= std::min(n - 1, i + kReach); ++j)
+        m = std::min(m, line[static_cast<std::size_t>(j)]);
+      at(i) = m;
+    }
+  }
+}
+
+}  // namespace
+
+FloorGrid::FloorGrid(const GridIndex2D& points, double window) : window_(window) {
+  if (!(window > 0.0) || !std::isfinite(window))
+    throw InputError("floor grid: window must be finite and > 0 m (got " + std::to_string(window) + ")");
+  if (points.empty()) return;
+  cell_ = static_cast<float>(0.5 * window);
+  inv_cell_ = 1.0f / cell_;
+  lower_ = points.lower();
+  const Eigen::Vector2f extent = points.upper() - lower_;
+  nx_ = static_cast<std::int64_t>(std::floor(extent.x() * inv_cell_)) + 1;
+  ny_ = static_cast<std::int64_t>(std::floor(extent.y() * inv_cell_)) + 1;
+  lowest_.assign(static_cast<std::size_t>(nx_ * ny_), std::numeric_limits<float>::infinity());
+  for (const auto& p : points.points()) {
+    const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x() - lower_.x()) * inv_cell_), 0, nx_ - 1);
+    const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y() - lower_.y()) * inv_cell_), 0, ny_ - 1);
+    float& m = lowest_[static_cast<std::size_t>(iy * nx_ + ix)];
+    m = std::min(m, p.z());
+  }
+  minimumAlong(lowest_, nx_, ny_, true);
+  minimumAlong(lowest_, nx_, ny_, false);
+}
+
+float FloorGrid::lowestNear(float x, float y) const {
+  const float fx = (x - lower_.x()) * inv_cell_, fy = (y - lower_.y()) * inv_cell_;
+  if (!(fx >= 0.0f && fy >= 0.0f) || !(fx < static_cast<float>(nx_) && fy < static_cast<float>(ny_)))
+    return std::numeric_limits<float>::infinity();
+  return lowest_[static_cast<std::size_t>(static_cast<std::int64_t>(fy) * nx_ + static_cast<std::int64_t>(fx))];
+}
+
+}  // namespace pe_rrtstar

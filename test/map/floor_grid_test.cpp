@@ -1,0 +1,52 @@
+#include "pe_rrtstar/map/floor_grid.h"
+
+#include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/map/point_cloud_map.h"
+#include "test_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace pe_rrtstar {
+namespace {
+
+// Ground z = 0.1 x on a 4 m square at 2 cm, with no returns inside a trunk of radius 0.35 m
+// at the centre, and a canopy 4 m up over 1 m around it.
+std::vector<Eigen::Vector3d> groundTrunkCanopy() {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& p : test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.1, 0.0))
+    if (p.head<2>().norm() > 0.35) pts.push_back(p);
+  for (const auto& p : test::tiltedPlane(0.0, 0.0, 1.0, 0.04, 4.0, 0.0, 0.0)) pts.push_back(p);
+  return pts;
+}
+
+TEST(FloorGrid, TheLowestReturnNearbyLiesOutsideTheTrunk) {
+  const auto map = PointCloudMap::fromPoints(groundTrunkCanopy());
+  const FloorGrid floor(map.local(), 0.5);
+  // The lowest return near (x, y), input frame: the block reaches 0.5–0.75 m downhill.
+  const auto lowest = [&](double x, double y) {
+    const Eigen::Vector3f q = map.toLocal(Eigen::Vector3d(x, y, 0.0));
+    return map.toInput(Eigen::Vector3f(q.x(), q.y(), floor.lowestNear(q.x(), q.y()))).z();
+  };
+  EXPECT_GE(lowest(0.0, 0.0), 0.1 * -0.75 - 1e-6) << "inside the trunk: the ground outside it, not the canopy";
+  EXPECT_LE(lowest(0.0, 0.0), 0.1 * -0.5 + 1e-6);
+  EXPECT_GE(lowest(1.5, 1.5), 0.1 * 0.75 - 1e-6);
+  EXPECT_LE(lowest(1.5, 1.5), 0.1 * 1.0 + 1e-6);
+  const Eigen::Vector3f outside = map.toLocal(Eigen::Vector3d(10.0, 0.0, 0.0));
+  EXPECT_EQ(floor.lowestNear(outside.x(), outside.y()), std::numeric_limits<float>::infinity());
+}
+
+TEST(FloorGrid, BadWindowAndEmptyMap) {
+  const auto map = PointCloudMap::fromPoints({{0, 0, 0}});
+  EXPECT_THROW(FloorGrid(map.local(), 0.0), InputError);
+  EXPECT_THROW(FloorGrid(map.local(), -1.0), InputError);
+  EXPECT_THROW(FloorGrid(map.local(), std::nan("")), InputError);
+  const FloorGrid empty(GridIndex2D{}, 0.5);
+  EXPECT_EQ(empty.lowestNear(0.0f, 0.0f), std::numeric_limits<float>::infinity());
+}
+
+}  // namespace
+}  // namespace pe_rrtstar
