@@ -168,7 +168,8 @@ class DiscCells {
         ClippedCell& out = clipped_[static_cast<std::size_t>(iy * side_ + ix)];
         for (int sy = 0; sy < kSamples; ++sy) {
           for (int sx = 0; sx < kSamples; ++sx) {
-            const Eigen::Vector2d p(-radius_ + ix * cell_ + (sx + 0.5) * step, -radius_ + iy * cell_ + (sy + 0.5) * step);
+            const Eigen::Vector2d p(-radius_ + ix * cell_ + (sx + 0.5) * step,
+                                    -radius_ + iy * cell_ + (sy + 0.5) * step);
             if (p.squaredNorm() > radius_ * radius_) continue;
             out.area += weight;
             out.first += weight * p;

@@ -29,7 +29,8 @@ inline Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& po
   double remaining = std::clamp(fraction, 0.0, 1.0) * total;
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     const double length = (polyline[i] - polyline[i - 1]).norm();
-    if (remaining <= length && length > 0.0) return polyline[i - 1] + (polyline[i] - polyline[i - 1]) * (remaining / length);
+    if (remaining <= length && length > 0.0)
+      return polyline[i - 1] + (polyline[i] - polyline[i - 1]) * (remaining / length);
     remaining -= length;
   }
   return total > 0.0 ? polyline.back() : polyline.front();

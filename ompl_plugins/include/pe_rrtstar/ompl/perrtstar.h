@@ -24,10 +24,11 @@ namespace pe_rrtstar::ompl_layer {
 ///
 /// Each iteration samples (goal-biased; once a solution exists, with probability
 /// `path_bias` uniformly within `path_bias_radius` of a point drawn uniformly along the best
-/// path, else in the informed ellipse of the best cost), steers at most `range` metres from the nearest node, and estimates the
-/// new 2D node with the planner's TerrainEstimator. An obstacle estimate triggers PurnBranch
-/// (every non-start node within `inflation_radius` metres (2D), or whose incoming edge
-/// passes that close, is removed with its whole subtree) and joins the ObstacleSet;
+/// path, else in the informed ellipse of the best cost), steers at most `range` metres from
+/// the nearest node, and estimates the new 2D node with the planner's TerrainEstimator. An
+/// obstacle estimate triggers PurnBranch (every non-start node within `inflation_radius`
+/// metres (2D), or whose incoming edge passes that close, is removed with its whole
+/// subtree) and joins the ObstacleSet;
 /// otherwise the node is rejected if it lies within `inflation_radius` of a known obstacle
 /// (InflationCheck), has τ >= 1 or fails the space's validity checker (body check). A
 /// surviving node gets the cheapest parent among its neighbours (cost parent→new with
@@ -44,8 +45,8 @@ namespace pe_rrtstar::ompl_layer {
 /// lies outside their limits with an InputError naming planner, parameter and value):
 /// range [0, 10000] m (0: automatic), goal_bias [0, 1], rewire_factor [1, 2],
 /// use_k_nearest {0,1}, number_sampling_attempts [10, 100000], informed_sampling {0,1},
-/// inflation_radius [0, 10] m, path_bias [0, 1), path_bias_radius (0, 100] m. Setters are
-/// order-independent.
+/// inflation_radius [0, 10] m, path_bias [0, 0.95], path_bias_radius [0.05, 100] m. Setters
+/// are order-independent.
 /// Progress properties: "best cost REAL", "iterations INTEGER", "obstacles INTEGER",
 /// "pruned nodes INTEGER". Reproducible under ompl::RNG::setSeed when the estimator is
 /// deterministic. clear() forgets the tree and the obstacles.
