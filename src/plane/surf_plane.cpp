@@ -146,7 +146,6 @@ class DiscCells {
     clipped_.clear();  // filled on the first clipped()
   }
   int side() const { return side_; }
-  double radius() const { return radius_; }
   // Cell index of a point at (dx, dy) from the centre, clamped to the grid.
   int indexOf(double dx, double dy) const {
     const int ix = std::clamp(static_cast<int>(std::floor((dx + radius_) / cell_)), 0, side_ - 1);
@@ -266,36 +265,6 @@ class Footprint {
     return cells > 0 ? median(cell_medians_.data(), cells) : 0.0;
   }
 
-  // ∇K of SurfPlane::density_gradient: the points' first moment about the mean of the
-  // covered part of the disc, Σ_k p_k − K x̄, divided by that part's second moment about
-  // its mean. The covered part is the disc clipped to the cells that hold points (those not
-  // more than `overhead` above `plane`). On a fully covered disc this is 4 Σ_k p_k / r²,
-  // exact for a linear density; a disc that reaches past the map's edge or into a hole
-  // reads no gradient from its missing side. Cells empty by chance (a cell of the fit is
-  // offset from the map's) count as holes, which makes it noisier and, where points are
-  // sparse, lower. Not spread to empty neighbours: spreading coverage one cell past the
-  // map's edge moves the covered mean by a third of a cell, which the tilt trend turned
-  // into 26° RMS there (measured).
-  Eigen::Vector2d densityGradient(const Plane& plane, double overhead) {
-    const FloatPlane f(plane);
-    const float above = static_cast<float>(overhead * plane.n.z());  // as in medianCellDistance()
-    double points = 0.0;
-    Eigen::Vector2d first = Eigen::Vector2d::Zero();
-    ClippedCell covered;
-    for (const Span& s : occupied_) {
-      std::size_t n = 0;
-      for (std::uint32_t k = s.begin; k < s.begin + s.size; ++k) {
-        if (!(distanceOf(f, k) <= above)) continue;
-        first += Eigen::Vector2d(xs_[k], ys_[k]);
-        ++n;
-      }
-      if (n == 0) continue;
-      points += static_cast<double>(n);
-      covered += grid_.clipped(s.cell);
-    }
-    return gradientFromMoments(points, first, covered, grid_.radius());
-  }
-
   // (footprint cells, inlier points) of the plane. Scored in float, branch-free: a
   // candidate only has to be ranked, the chosen one is refined in double. The points are
   // stored cell by cell, so a cell is covered when its span holds an inlier.
@@ -386,9 +355,9 @@ struct SurfPlaneWorkspace::Buffers {
   std::vector<Eigen::Vector3f> cylinder;  // the map's points of the queried cylinder
   std::vector<Eigen::Vector3d> centred;   // the same, centred on the query, in double
   Footprint footprint;
-  std::vector<Eigen::Vector3f> wide;   // the map's points of the wider gradient disc
-  DiscCells wide_cells;                // its grid (its own clip cache: the radius differs)
-  std::vector<std::uint8_t> wide_covered;  // by cell: holds a point that is not overhead
+  std::vector<Eigen::Vector3f> wide;       // the map's points of a wider gradient disc
+  DiscCells gradient_cells;                // the gradient disc's grid (own clip cache)
+  std::vector<std::uint8_t> gradient_covered;  // by cell: holds a point that is not overhead
 };
 
 SurfPlaneWorkspace::SurfPlaneWorkspace() : buffers_(std::make_unique<Buffers>()) {}
@@ -425,7 +394,7 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
 namespace {
 
 SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double y, const SurfPlaneOptions& options,
-                   std::uint64_t seed, SurfPlaneWorkspace::Buffers& buffers, bool measure_gradient) {
+                   std::uint64_t seed, SurfPlaneWorkspace::Buffers& buffers) {
   SurfPlane result;
   result.points = points.size();
   result.center = {x, y, 0.0};
@@ -487,19 +456,26 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double 
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
-  if (measure_gradient) result.density_gradient = buffers.footprint.densityGradient(plane, options.overhead_clearance);
   return result;
 }
 
-// ∇K over `points` (the map's, local frame: the disc of radius `wide` about `plane`'s
-// centre) with `plane`'s overhead rule, as Footprint::densityGradient but in one pass (no
-// binning of the points, only of the cells they cover), scaled to the fit's disc: for a
-// linear density the gradient of the count grows with the disc's area.
-Eigen::Vector2d widerDensityGradient(const std::vector<Eigen::Vector3f>& points, const SurfPlane& plane, double wide,
-                                     const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
-  DiscCells& cells = buffers.wide_cells;
-  cells.prepare(wide, options.inlier_threshold);
-  std::vector<std::uint8_t>& covered_cells = buffers.wide_covered;
+// ∇K of SurfPlane::density_gradient over `points` (the disc of radius `disc` about `plane`'s
+// centre, in the plane's frame), scaled to the fit's disc of options.radius: for a linear
+// density the gradient of the count grows with the disc's area. The points' first moment
+// about the mean of the covered part of the disc, Σ_k p_k − K x̄, divided by that part's
+// second moment about its mean; the covered part is the disc clipped to the
+// inlier_threshold-sized cells that hold points not more than overhead_clearance above the
+// plane. On a fully covered disc this is 4 Σ_k p_k / r², exact for a linear density; a disc
+// that reaches past the map's edge or into a hole reads no gradient from its missing side.
+// Cells empty by chance (a cell of the fit is offset from the map's) count as holes, which
+// makes it noisier and, where points are sparse, lower. Not spread to empty neighbours:
+// spreading coverage one cell past the map's edge moves the covered mean by a third of a
+// cell, which the tilt trend turned into 26° RMS there (measured).
+Eigen::Vector2d densityGradientOver(const std::vector<Eigen::Vector3f>& points, const SurfPlane& plane, double disc,
+                                    const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
+  DiscCells& cells = buffers.gradient_cells;
+  cells.prepare(disc, options.inlier_threshold);
+  std::vector<std::uint8_t>& covered_cells = buffers.gradient_covered;
   covered_cells.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), 0);
   const Eigen::Vector3d& n = plane.normal;
   const double above = options.overhead_clearance * n.z();  // signed distance of "overhead"
@@ -515,15 +491,18 @@ Eigen::Vector2d widerDensityGradient(const std::vector<Eigen::Vector3f>& points,
   ClippedCell covered;
   for (std::size_t c = 0; c < covered_cells.size(); ++c)
     if (covered_cells[c] != 0) covered += cells.clipped(c);
-  const double shrink = (options.radius * options.radius) / (wide * wide);
-  return shrink * gradientFromMoments(count, first, covered, wide);
+  const double shrink = (options.radius * options.radius) / (disc * disc);
+  return shrink * gradientFromMoments(count, first, covered, disc);
 }
 
 }  // namespace
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
-  return fitPlane(points, x, y, options, seed, workspace.buffers(), true);
+  SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
+  SurfPlane plane = fitPlane(points, x, y, options, seed, buffers);
+  if (plane.valid()) plane.density_gradient = densityGradientOver(points, plane, options.radius, options, buffers);
+  return plane;
 }
 
 SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options)
@@ -550,26 +529,23 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
       floor_ ? floor_->lowestNear(lx, ly) + static_cast<float>(options_.overhead_clearance)
              : std::numeric_limits<float>::infinity();
   const auto overhead = [ceiling](const Eigen::Vector3f& p) { return !(p.z() <= ceiling); };
-  const double wide = options_.gradient_radius_factor * options_.radius;
-  if (!(wide > options_.radius)) {
-    map_.cylinderQuery(x, y, options_.radius, cylinder);
-    cylinder.erase(std::remove_if(cylinder.begin(), cylinder.end(), overhead), cylinder.end());
-    SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, true);
-    plane.center += o;
-    return plane;
-  }
-  // One query of the wider disc; the fit takes its points within the plane radius.
-  std::vector<Eigen::Vector3f>& around = buffers.wide;
+  // One query of the gradient's disc; with a wider one the fit takes its points within the
+  // plane radius.
+  const double disc = std::max(options_.radius, options_.gradient_radius_factor * options_.radius);
+  const bool wider = disc > options_.radius;
+  std::vector<Eigen::Vector3f>& around = wider ? buffers.wide : cylinder;
   around.clear();
-  map_.cylinderQuery(x, y, wide, around);
+  map_.cylinderQuery(x, y, disc, around);
   around.erase(std::remove_if(around.begin(), around.end(), overhead), around.end());
-  const float r2 = static_cast<float>(options_.radius * options_.radius);
-  for (const auto& p : around) {
-    const float dx = p.x() - lx, dy = p.y() - ly;
-    if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
+  if (wider) {
+    const float r2 = static_cast<float>(options_.radius * options_.radius);
+    for (const auto& p : around) {
+      const float dx = p.x() - lx, dy = p.y() - ly;
+      if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
+    }
   }
-  SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers, false);
-  if (plane.valid()) plane.density_gradient = widerDensityGradient(around, plane, wide, options_, buffers);
+  SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers);
+  if (plane.valid()) plane.density_gradient = densityGradientOver(around, plane, disc, options_, buffers);
   plane.center += o;
   return plane;
 }
