@@ -52,13 +52,6 @@ SPlaneEstimator::~SPlaneEstimator() = default;
 // tilt_trend, the Surf-Plane's ∇K_i and its tilt against the pose's ground plane; and, with
 // calibrate_angles, how much the Surf-Plane's angle variances understate its error against
 // the Pro-Plane there.
-TiltTrend SPlaneEstimator::boundedTiltTrend(const std::vector<Eigen::Vector2d>& density_gradients,
-                                            const std::vector<Eigen::Vector2d>& tilts) const {
-  TiltTrend trend = fitTiltTrend(density_gradients, tilts);
-  trend.radius = params_.surf.radius;  // the disc the Surf-Plane is fitted over
-  return trend;
-}
-
 void SPlaneEstimator::fitDepth() {
   const Eigen::MatrixXd xy = pro_->trainingInputs();
   const Eigen::MatrixXd y = pro_->trainingOutputs();
@@ -87,11 +80,15 @@ void SPlaneEstimator::fitDepth() {
   }
   const AngleVarianceScale angle_scale = params_.calibrate_angles ? measureAngleVarianceScale(surfs, pros)
                                                                   : AngleVarianceScale{};
+  TiltTrend tilt;
+  if (params_.tilt_trend) {
+    tilt = fitTiltTrend(density_gradients, tilts);
+    tilt.radius = params_.surf.radius;  // the bound's: the disc the Surf-Plane is fitted over
+  }
   std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();
   depth_.emplace(inputs.topRows(n), depth.head(n), noise.head(n), params_.gp, previous ? &*previous : nullptr,
-                 angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd(),
-                 params_.tilt_trend ? boundedTiltTrend(density_gradients, tilts) : TiltTrend{});
+                 angle_scale, params_.depth_trend ? Eigen::VectorXd(points.head(n)) : Eigen::VectorXd(), tilt);
 }
 
 void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {

@@ -54,9 +54,6 @@ class SPlaneEstimator : public TerrainEstimator {
 
  private:
   void fitDepth();
-  /// fitTiltTrend over the contacts, bounded by the depth over the Surf-Plane's radius.
-  TiltTrend boundedTiltTrend(const std::vector<Eigen::Vector2d>& density_gradients,
-                             const std::vector<Eigen::Vector2d>& tilts) const;
   TerrainEstimate computePe(double x, double y) const;
   TerrainEstimate computePf(double x, double y) const;
   TerrainEstimate computePro(double x, double y) const;
