@@ -1,7 +1,7 @@
 // One S-Plane estimate on the 2 cm hillside scene: cold (a cache miss computes the
 // Surf-Plane, both GPs, the fusion, the rigid-point share and τ) and cached; and, side by
-// side, cold with the density gradient measured over the fit's own disc
-// (gradient_radius_factor 1, as before the sixth session) to price the wider disc.
+// side, cold with the Surf-Plane's tilt disc at tilt_radius_factor = Arg / 100 (100: the
+// fit's own disc) to price the wider disc.
 
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
@@ -9,24 +9,30 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
 
 namespace {
 
 using namespace pe_rrtstar;
 
+constexpr int kTiltFactors[] = {100, 150, 175, 200};
+
 struct Fixture {
   Scene scene = generateScene(presetSpec("hillside"), 1);
   std::shared_ptr<const PointCloudMap> map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(scene.points));
-  std::unique_ptr<SPlaneEstimator> estimator, own_disc;
+  std::unique_ptr<SPlaneEstimator> estimator;
+  std::map<int, std::unique_ptr<SPlaneEstimator>> by_tilt_factor;  // key: factor × 100
   std::vector<Eigen::Vector2d> queries;
 
   Fixture() {
     EstimatorParameters p;
     p.base_height = scene.spec.drive.base_height;
     estimator = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
-    p.surf.gradient_radius_factor = 1.0;
-    own_disc = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
+    for (const int percent : kTiltFactors) {
+      p.surf.tilt_radius_factor = percent / 100.0;
+      by_tilt_factor[percent] = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
+    }
     SplitMix64 rng(11);
     for (int i = 0; i < 100000; ++i)
       queries.emplace_back(scene.lower.x() + 0.5 + (scene.upper.x() - scene.lower.x() - 1.0) * rng.uniform(),
@@ -52,8 +58,10 @@ void coldEstimates(benchmark::State& state, const SPlaneEstimator& estimator) {
 void BM_EstimateCold(benchmark::State& state) { coldEstimates(state, *fixture().estimator); }
 BENCHMARK(BM_EstimateCold);
 
-void BM_EstimateColdOwnGradientDisc(benchmark::State& state) { coldEstimates(state, *fixture().own_disc); }
-BENCHMARK(BM_EstimateColdOwnGradientDisc);
+void BM_EstimateColdTiltFactor(benchmark::State& state) {
+  coldEstimates(state, *fixture().by_tilt_factor.at(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EstimateColdTiltFactor)->Arg(100)->Arg(150)->Arg(175)->Arg(200);
 
 void BM_EstimateCached(benchmark::State& state) {
   auto& f = fixture();

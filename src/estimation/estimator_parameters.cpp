@@ -84,7 +84,7 @@ const std::vector<Entry>& table() {
       real("plane_radius", "radius of the Surf-Plane's disc of map points, m", [](auto& p) -> auto& { return p.surf.radius; }),
       real("inlier_threshold", "RANSAC inlier distance of the Surf-Plane, m", [](auto& p) -> auto& { return p.surf.inlier_threshold; }),
       real("refine_sigmas", "band of the Surf-Plane's final least-squares fit, in robust standard deviations of its points (0: the RANSAC band)", [](auto& p) -> auto& { return p.surf.refine_sigmas; }),
-      real("gradient_radius_factor", "the Surf-Plane's density gradient (for tilt_trend) is measured over this many plane radii (>= 1)", [](auto& p) -> auto& { return p.surf.gradient_radius_factor; }),
+      real("tilt_radius_factor", "the Surf-Plane's tilt and density gradient (for tilt_trend) are fitted over this many plane radii (>= 1; 1: the plane's own disc)", [](auto& p) -> auto& { return p.surf.tilt_radius_factor; }),
       real("floor_window", "points more than overhead_clearance above the lowest return within this distance are left out before the Surf-Plane fit, m (0: off)", [](auto& p) -> auto& { return p.surf.floor_window; }),
       count("min_points", "fewer map points in the disc: no Surf-Plane", [](auto& p) -> auto& { return p.surf.min_points; }),
       real("overhead_clearance", "points higher above the Surf-Plane are overhead (canopy), ignored, m", [](auto& p) -> auto& { return p.surf.overhead_clearance; }),

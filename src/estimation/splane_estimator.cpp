@@ -83,7 +83,7 @@ void SPlaneEstimator::fitDepth() {
   TiltTrend tilt;
   if (params_.tilt_trend) {
     tilt = fitTiltTrend(density_gradients, tilts);
-    tilt.radius = params_.surf.radius;  // the bound's: the disc the Surf-Plane is fitted over
+    tilt.radius = params_.surf.tiltRadius();  // the bound's: the disc the tilt is fitted over
   }
   std::optional<GpHyperparameters> previous;  // copied: emplace() destroys the old model
   if (depth_ && depth_->trained()) previous = depth_->fit().model.hyperparameters();

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -68,33 +69,22 @@ std::size_t countInliers(const std::vector<Eigen::Vector3d>& pts, const Plane& p
   return count;
 }
 
-// Least-squares plane through the points within `threshold` of `plane`: the eigenvector of
-// the smallest eigenvalue of their covariance, accumulated in one pass (the points are
-// centred on the query, so the raw second moments lose nothing). Returns false (and
-// leaves `plane`) when the inliers do not span a plane.
-bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& plane) {
+// Raw moments of a set of points in the fit's centred frame: their count, sum and Σ p pᵀ.
+// About the query's centre they lose nothing to cancellation at a plane's scale.
+struct Moments {
+  double count = 0.0;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;  // the symmetric p pᵀ's sum
-  std::size_t count = 0;
-  for (const auto& p : pts) {
-    // Branch-free (inliers are unpredictable in grass): an outlier adds exact zeros.
-    const double w = std::abs(plane.signedDistance(p)) <= threshold ? 1.0 : 0.0;
-    const Eigen::Vector3d q = w * p;
-    sum += q;
-    xx += q.x() * p.x();
-    xy += q.x() * p.y();
-    xz += q.x() * p.z();
-    yy += q.y() * p.y();
-    yz += q.y() * p.z();
-    zz += q.z() * p.z();
-    count += w > 0.0;
-  }
-  Eigen::Matrix3d second;
-  second << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-  if (count < 3) return false;
-  const Eigen::Vector3d mean = sum / static_cast<double>(count);
-  const Eigen::Matrix3d cov = second / static_cast<double>(count) - mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+};
+
+// The least-squares plane of the moments' points: the eigenvector of the smallest
+// eigenvalue of their covariance. False (and `plane` left) when they do not span a plane.
+bool planeFromMoments(const Moments& m, Plane& plane) {
+  if (m.count < 3.0) return false;
+  const Eigen::Vector3d mean = m.sum / m.count;
+  const Eigen::Matrix3d cov = m.second / m.count - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov);  // closed form: 95 against the iterative solver's 300 ns here
   const Eigen::Vector3d& ev = eig.eigenvalues();  // ascending
   if (!(ev(1) > 1e-12 * std::max(ev(2), 1e-300))) return false;  // colinear inliers
   Eigen::Vector3d n = eig.eigenvectors().col(0);
@@ -103,6 +93,95 @@ bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& pl
   plane.n = n;
   plane.d = -n.dot(mean);
   return true;
+}
+
+// Least-squares plane through the points within `threshold` of `plane`, accumulated in
+// one pass. Returns false (and leaves `plane`) when the inliers do not span a plane.
+bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& plane) {
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;  // the symmetric p pᵀ's sum
+  Moments m;
+  for (const auto& p : pts) {
+    // Branch-free (inliers are unpredictable in grass): an outlier adds exact zeros.
+    const double w = std::abs(plane.signedDistance(p)) <= threshold ? 1.0 : 0.0;
+    const Eigen::Vector3d q = w * p;
+    m.sum += q;
+    xx += q.x() * p.x();
+    xy += q.x() * p.y();
+    xz += q.x() * p.z();
+    yy += q.y() * p.y();
+    yz += q.y() * p.z();
+    zz += q.z() * p.z();
+    m.count += w;
+  }
+  m.second << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return planeFromMoments(m, plane);
+}
+
+// A wider disc's points as float columns in the fit's centred frame: the tilt's passes run
+// over a few thousand of them, and Eigen's reductions over float columns are vectorised.
+struct Columns {
+  Eigen::ArrayXf x, y, z;
+  void assign(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& offset) {
+    const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+    x.resize(n);
+    y.resize(n);
+    z.resize(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Eigen::Vector3f p = (points[static_cast<std::size_t>(k)].cast<double>() - offset).cast<float>();
+      x(k) = p.x();
+      y(k) = p.y();
+      z(k) = p.z();
+    }
+  }
+  std::size_t size() const { return static_cast<std::size_t>(x.size()); }
+};
+
+// refine() over columns: kLanes points at a time in Eigen's (vectorised) packets, summed
+// lane by lane in float. The points lie within a metre of the centre, so the sums' float
+// rounding (about 1e-7 relative) stays far below the tilt's noise (about 1e-2 rad).
+bool refine(const Columns& c, double threshold, Plane& plane) {
+  constexpr Eigen::Index kLanes = 4;
+  constexpr float kStep = 0x1p100f;
+  using Block = Eigen::Array<float, kLanes, 1>;
+  const FloatPlane f(plane);
+  const float t = static_cast<float>(threshold);
+  // count, Σx, Σy, Σz, Σxx, Σxy, Σxz, Σyy, Σyz, Σzz, lane by lane
+  std::array<Block, 10> lanes;
+  for (Block& l : lanes) l.setZero();
+  const auto add = [&](const Block& x, const Block& y, const Block& z) {
+    // 1 within the band, else 0, in packets: (t − |d|) scaled past 1 (any float difference at
+    // a band's scale is > 2⁻¹⁰⁰) and clamped; a point exactly on the edge counts as out.
+    // Eigen would cast a comparison's bools one by one.
+    const Block w = ((t - (f.a * x + f.b * y + f.c * z + f.d).abs()) * kStep).min(1.0f).max(0.0f);
+    const Block wx = w * x, wy = w * y, wz = w * z;
+    lanes[0] += w;
+    lanes[1] += wx;
+    lanes[2] += wy;
+    lanes[3] += wz;
+    lanes[4] += wx * x;
+    lanes[5] += wx * y;
+    lanes[6] += wx * z;
+    lanes[7] += wy * y;
+    lanes[8] += wy * z;
+    lanes[9] += wz * z;
+  };
+  const Eigen::Index size = c.x.size(), full = size - size % kLanes;
+  for (Eigen::Index k = 0; k < full; k += kLanes)
+    add(c.x.segment<kLanes>(k), c.y.segment<kLanes>(k), c.z.segment<kLanes>(k));
+  if (full < size) {  // the last points, in blocks padded with a far point (weight 0)
+    Block x = Block::Zero(), y = Block::Zero(), z = Block::Constant(1e30f);
+    x.head(size - full) = c.x.tail(size - full);
+    y.head(size - full) = c.y.tail(size - full);
+    z.head(size - full) = c.z.tail(size - full);
+    add(x, y, z);
+  }
+  double s[10];
+  for (std::size_t i = 0; i < lanes.size(); ++i) s[i] = lanes[i].cast<double>().sum();
+  Moments m;
+  m.count = s[0];
+  m.sum = Eigen::Vector3d(s[1], s[2], s[3]);
+  m.second << s[4], s[5], s[6], s[5], s[7], s[8], s[6], s[8], s[9];
+  return planeFromMoments(m, plane);
 }
 
 // Iterations for an all-inlier sample with probability `confidence`, at least a few so
@@ -142,14 +221,16 @@ class DiscCells {
     if (radius == radius_ && cell == cell_) return;
     radius_ = radius;
     cell_ = cell;
+    inverse_cell_ = 1.0 / cell;
     side_ = std::clamp(static_cast<int>(std::ceil(2.0 * radius / cell)), 1, kMaxSide);
     clipped_.clear();  // filled on the first clipped()
   }
   int side() const { return side_; }
-  // Cell index of a point at (dx, dy) from the centre, clamped to the grid.
+  // Cell index of a point at (dx, dy) from the centre, clamped to the grid. Truncation,
+  // not floor: the two differ only below 0, where the clamp takes both to cell 0.
   int indexOf(double dx, double dy) const {
-    const int ix = std::clamp(static_cast<int>(std::floor((dx + radius_) / cell_)), 0, side_ - 1);
-    const int iy = std::clamp(static_cast<int>(std::floor((dy + radius_) / cell_)), 0, side_ - 1);
+    const int ix = std::clamp(static_cast<int>((dx + radius_) * inverse_cell_), 0, side_ - 1);
+    const int iy = std::clamp(static_cast<int>((dy + radius_) * inverse_cell_), 0, side_ - 1);
     return iy * side_ + ix;
   }
   const ClippedCell& clipped(std::size_t index) {
@@ -180,7 +261,7 @@ class DiscCells {
   }
 
   int side_ = 1;
-  double cell_ = -1.0, radius_ = -1.0;
+  double cell_ = -1.0, inverse_cell_ = -1.0, radius_ = -1.0;
   std::vector<ClippedCell> clipped_;  // by cell index; empty until first needed
 };
 
@@ -355,8 +436,9 @@ struct SurfPlaneWorkspace::Buffers {
   std::vector<Eigen::Vector3f> cylinder;  // the map's points of the queried cylinder
   std::vector<Eigen::Vector3d> centred;   // the same, centred on the query, in double
   Footprint footprint;
-  std::vector<Eigen::Vector3f> wide;       // the map's points of a wider gradient disc
-  DiscCells gradient_cells;                // the gradient disc's grid (own clip cache)
+  std::vector<Eigen::Vector3f> wide;       // the map's points of the wider tilt disc
+  Columns disc;                            // the tilt disc's points, centred, as columns
+  DiscCells gradient_cells;                // the tilt disc's grid for ∇K (own clip cache)
   std::vector<std::uint8_t> gradient_covered;  // by cell: holds a point that is not overhead
 };
 
@@ -379,8 +461,8 @@ void SurfPlaneOptions::validate() const {
   if (!(overhead_clearance > 0.0)) invalid("overhead_clearance", overhead_clearance, "must be > 0 m");
   if (!(refine_sigmas >= 0.0) || !std::isfinite(refine_sigmas))
     invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
-  if (!(gradient_radius_factor >= 1.0) || !std::isfinite(gradient_radius_factor))
-    invalid("gradient_radius_factor", gradient_radius_factor, "must be finite and >= 1");
+  if (!(tilt_radius_factor >= 1.0) || !std::isfinite(tilt_radius_factor))
+    invalid("tilt_radius_factor", tilt_radius_factor, "must be finite and >= 1");
   if (!(floor_window >= 0.0) || !std::isfinite(floor_window))
     invalid("floor_window", floor_window, "must be finite and >= 0 m (0: off)");
 }
@@ -393,8 +475,91 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
 
 namespace {
 
-SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double y, const SurfPlaneOptions& options,
-                   std::uint64_t seed, SurfPlaneWorkspace::Buffers& buffers) {
+// Tilts `plane` (centred frame) to the least-squares plane of `disc`'s points within `band`
+// of it, refitted until the normal moves less than 1e-4 rad, at most four times: each
+// pass's band follows the last pass's plane, and the change shrinks geometrically (hillside
+// far roll RMSE at tilt_radius_factor 2 after 1, 2, 3, 6 passes: 2.45, 2.10, 2.01, 1.98°;
+// 3.3 passes on average). The height at the centre stays the fit's own: a plane's tilt
+// noise falls about as (disc radius)⁻², while the height of a wider disc would take in the
+// ground's curvature. Kept only if no steeper than max_tilt (a trunk's base in the band).
+void tiltOver(const Columns& disc, double band, const SurfPlaneOptions& options, Plane& plane) {
+  constexpr int kMaxPasses = 4;
+  constexpr double kSettled = 1e-4;  // rad
+  Plane wide = plane;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    const Eigen::Vector3d before = wide.n;
+    if (!refine(disc, band, wide)) return;
+    if ((wide.n - before).norm() < kSettled) break;
+  }
+  if (wide.n.z() < std::cos(options.max_tilt)) return;
+  const double z_center = plane.heightAt(0.0, 0.0);
+  plane.n = wide.n;
+  plane.d = -wide.n.z() * z_center;
+}
+
+// ∇K of SurfPlane::density_gradient over `disc`'s points (radius `radius` about the fit's
+// centre, centred frame) for the plane of upward normal `n` and centre height `z_center`,
+// scaled to the fit's disc of options.radius: for a linear density the gradient of the
+// count grows with the disc's area. The points' first moment about the mean of the covered
+// part of the disc, Σ_k p_k − K x̄, divided by that part's second moment about its mean;
+// the covered part is the disc clipped to the inlier_threshold-sized cells that hold points
+// not more than overhead_clearance above the plane. On a fully covered disc this is
+// 4 Σ_k p_k / r², exact for a linear density; a disc that reaches past the map's edge or
+// into a hole reads no gradient from its missing side. Cells empty by chance (a cell of the
+// fit is offset from the map's) count as holes, which makes it noisier and, where points are
+// sparse, lower. Not spread to empty neighbours: spreading coverage one cell past the map's
+// edge moves the covered mean by a third of a cell, which the tilt trend turned into 26° RMS
+// there (measured).
+Eigen::Vector2d densityGradientOver(const Columns& disc, double radius, const Eigen::Vector3d& n, double z_center,
+                                    const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
+  DiscCells& cells = buffers.gradient_cells;
+  cells.prepare(radius, options.inlier_threshold);
+  std::vector<std::uint8_t>& covered_cells = buffers.gradient_covered;
+  covered_cells.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), 0);
+  // In float, as the columns are: the sums are of a few thousand points within a metre.
+  const float above = static_cast<float>(options.overhead_clearance * n.z() + n.z() * z_center);
+  const float nx = static_cast<float>(n.x()), ny = static_cast<float>(n.y()), nz = static_cast<float>(n.z());
+  float count = 0.0f, first_x = 0.0f, first_y = 0.0f;
+  for (Eigen::Index k = 0; k < disc.x.size(); ++k) {
+    const float x = disc.x(k), y = disc.y(k);
+    if (!(nx * x + ny * y + nz * disc.z(k) <= above)) continue;
+    first_x += x;
+    first_y += y;
+    count += 1.0f;
+    covered_cells[static_cast<std::size_t>(cells.indexOf(x, y))] = 1;
+  }
+  const Eigen::Vector2d first(first_x, first_y);
+  ClippedCell covered;
+  for (std::size_t c = 0; c < covered_cells.size(); ++c)
+    if (covered_cells[c] != 0) covered += cells.clipped(c);
+  const double shrink = (options.radius * options.radius) / (radius * radius);
+  return shrink * gradientFromMoments(count, first, covered, radius);
+}
+
+// RANSAC and the least-squares refinements of the fit over `pts` (centred frame). False
+// when the points do not span a plane; `band` receives the last refinement's band.
+bool fitCentred(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& options, std::uint64_t seed,
+                Footprint& footprint, Plane& plane, double& band) {
+  band = options.inlier_threshold;
+  if (!ransac(pts, options, seed, footprint, plane) || !refine(pts, band, plane) || !refine(pts, band, plane))
+    return false;
+  if (options.refine_sigmas > 0.0) {
+    band = refineBand(plane, options, footprint);
+    Plane wide = plane;
+    // A trunk's base in the band can pull the wider fit up its side: keep it only as steep
+    // as RANSAC's candidates may be.
+    if (band > options.inlier_threshold && refine(pts, band, wide) && wide.n.z() >= std::cos(options.max_tilt))
+      plane = wide;
+  }
+  return true;
+}
+
+// The Surf-Plane of `points` around (x, y), its tilt set over `disc_points` (those within
+// `disc` >= options.radius, which include `points`) when that disc is wider, and its ∇K
+// measured over them.
+SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& disc_points,
+                   double disc, double x, double y, const SurfPlaneOptions& options, std::uint64_t seed,
+                   SurfPlaneWorkspace::Buffers& buffers) {
   SurfPlane result;
   result.points = points.size();
   result.center = {x, y, 0.0};
@@ -411,20 +576,14 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double 
   for (std::size_t i = 0; i < points.size(); ++i) pts[i] = points[i].cast<double>() - offset;
 
   Plane plane;
-  if (!ransac(pts, options, seed, buffers.footprint, plane) || !refine(pts, options.inlier_threshold, plane) ||
-      !refine(pts, options.inlier_threshold, plane)) {
+  double band = 0.0;
+  if (!fitCentred(pts, options, seed, buffers.footprint, plane, band)) {
     result.status = SurfPlaneStatus::kDegenerate;
     return result;
   }
-  if (options.refine_sigmas > 0.0) {
-    const double band = refineBand(plane, options, buffers.footprint);
-    Plane wide = plane;
-    // A trunk's base in the band can pull the wider fit up its side: keep it only as steep
-    // as RANSAC's candidates may be.
-    if (band > options.inlier_threshold && refine(pts, band, wide) &&
-        wide.n.z() >= std::cos(options.max_tilt))
-      plane = wide;
-  }
+  Columns& columns = buffers.disc;
+  columns.assign(disc_points, offset);
+  if (disc > options.radius) tiltOver(columns, band, options, plane);
 
   // Points higher than overhead_clearance above the plane (a canopy) are above the robot:
   // they are neither ground nor obstacle, and stay out of K and the variances.
@@ -456,53 +615,15 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, double x, double 
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
+  result.density_gradient = densityGradientOver(columns, disc, plane.n, z_center, options, buffers);
   return result;
-}
-
-// ∇K of SurfPlane::density_gradient over `points` (the disc of radius `disc` about `plane`'s
-// centre, in the plane's frame), scaled to the fit's disc of options.radius: for a linear
-// density the gradient of the count grows with the disc's area. The points' first moment
-// about the mean of the covered part of the disc, Σ_k p_k − K x̄, divided by that part's
-// second moment about its mean; the covered part is the disc clipped to the
-// inlier_threshold-sized cells that hold points not more than overhead_clearance above the
-// plane. On a fully covered disc this is 4 Σ_k p_k / r², exact for a linear density; a disc
-// that reaches past the map's edge or into a hole reads no gradient from its missing side.
-// Cells empty by chance (a cell of the fit is offset from the map's) count as holes, which
-// makes it noisier and, where points are sparse, lower. Not spread to empty neighbours:
-// spreading coverage one cell past the map's edge moves the covered mean by a third of a
-// cell, which the tilt trend turned into 26° RMS there (measured).
-Eigen::Vector2d densityGradientOver(const std::vector<Eigen::Vector3f>& points, const SurfPlane& plane, double disc,
-                                    const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
-  DiscCells& cells = buffers.gradient_cells;
-  cells.prepare(disc, options.inlier_threshold);
-  std::vector<std::uint8_t>& covered_cells = buffers.gradient_covered;
-  covered_cells.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), 0);
-  const Eigen::Vector3d& n = plane.normal;
-  const double above = options.overhead_clearance * n.z();  // signed distance of "overhead"
-  double count = 0.0;
-  Eigen::Vector2d first = Eigen::Vector2d::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector3d d = p.cast<double>() - plane.center;
-    if (!(n.dot(d) <= above)) continue;
-    first += d.head<2>();
-    count += 1.0;
-    covered_cells[static_cast<std::size_t>(cells.indexOf(d.x(), d.y()))] = 1;
-  }
-  ClippedCell covered;
-  for (std::size_t c = 0; c < covered_cells.size(); ++c)
-    if (covered_cells[c] != 0) covered += cells.clipped(c);
-  const double shrink = (options.radius * options.radius) / (disc * disc);
-  return shrink * gradientFromMoments(count, first, covered, disc);
 }
 
 }  // namespace
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
-  SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
-  SurfPlane plane = fitPlane(points, x, y, options, seed, buffers);
-  if (plane.valid()) plane.density_gradient = densityGradientOver(points, plane, options.radius, options, buffers);
-  return plane;
+  return fitPlane(points, points, options.radius, x, y, options, seed, workspace.buffers());
 }
 
 SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options)
@@ -529,9 +650,9 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
       floor_ ? floor_->lowestNear(lx, ly) + static_cast<float>(options_.overhead_clearance)
              : std::numeric_limits<float>::infinity();
   const auto overhead = [ceiling](const Eigen::Vector3f& p) { return !(p.z() <= ceiling); };
-  // One query of the gradient's disc; with a wider one the fit takes its points within the
+  // One query of the tilt's disc; with a wider one the fit takes its points within the
   // plane radius.
-  const double disc = std::max(options_.radius, options_.gradient_radius_factor * options_.radius);
+  const double disc = options_.tiltRadius();
   const bool wider = disc > options_.radius;
   std::vector<Eigen::Vector3f>& around = wider ? buffers.wide : cylinder;
   around.clear();
@@ -544,8 +665,7 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
       if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
     }
   }
-  SurfPlane plane = fitPlane(cylinder, x - o.x(), y - o.y(), options_, seed, buffers);
-  if (plane.valid()) plane.density_gradient = densityGradientOver(around, plane, disc, options_, buffers);
+  SurfPlane plane = fitPlane(cylinder, around, disc, x - o.x(), y - o.y(), options_, seed, buffers);
   plane.center += o;
   return plane;
 }

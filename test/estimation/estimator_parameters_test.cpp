@@ -46,8 +46,8 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_FALSE(p.tilt_trend);
   p.set("refine_sigmas", "3");
   EXPECT_DOUBLE_EQ(p.surf.refine_sigmas, 3.0);
-  p.set("gradient_radius_factor", "2");
-  EXPECT_DOUBLE_EQ(p.surf.gradient_radius_factor, 2.0);
+  p.set("tilt_radius_factor", "2");
+  EXPECT_DOUBLE_EQ(p.surf.tilt_radius_factor, 2.0);
   p.set("floor_window", "0");
   EXPECT_DOUBLE_EQ(p.surf.floor_window, 0.0);
 }
@@ -90,12 +90,12 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
   p.set("refine_sigmas", "-2.5");
   EXPECT_THROW(p.validate(), InputError);
   p = {};
-  p.set("gradient_radius_factor", "0.5");
+  p.set("tilt_radius_factor", "0.5");
   try {
     p.validate();
-    ADD_FAILURE() << "gradient_radius_factor 0.5 accepted";
+    ADD_FAILURE() << "tilt_radius_factor 0.5 accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gradient_radius_factor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tilt_radius_factor"), std::string::npos) << e.what();
   }
 }
 

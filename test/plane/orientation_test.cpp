@@ -60,7 +60,7 @@ TEST(Orientation, SlopeIsTheAngleToTheVertical) {
 }
 
 TEST(Orientation, GradientAndNormalDescribeTheSamePlane) {
-  for (const Eigen::Vector2d g : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-1.2, 0.7)}) {
+  for (const Eigen::Vector2d& g : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-1.2, 0.7)}) {
     const RollPitch rp = rollPitchFromGradient(g);
     const Eigen::Vector3d n = normalFromRollPitch(rp);
     EXPECT_TRUE(gradientFromNormal(n).isApprox(g, 1e-12) || g.isZero()) << g.transpose();

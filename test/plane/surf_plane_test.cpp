@@ -185,10 +185,10 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   o.floor_window = NAN;
   expectInvalid(o, "floor_window");
   o = {};
-  o.gradient_radius_factor = 0.5;
-  expectInvalid(o, "gradient_radius_factor");
-  o.gradient_radius_factor = NAN;
-  expectInvalid(o, "gradient_radius_factor");
+  o.tilt_radius_factor = 0.5;
+  expectInvalid(o, "tilt_radius_factor");
+  o.tilt_radius_factor = NAN;
+  expectInvalid(o, "tilt_radius_factor");
 }
 
 // Returns in 2 cm cells (one jittered point each, like a voxelised map) over a 0.6 m square
@@ -240,7 +240,7 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
   // wider default one. Measured: 0.03 / 0.10 and 0.25 / 0.14 of `expected`, against 1.17
   // and 1.07 for the plain first moment 4 Σ p_k / r² over the fit's disc (computed below).
   SurfPlaneOptions own;
-  own.gradient_radius_factor = 1.0;
+  own.tilt_radius_factor = 1.0;
   for (const double end : {0.05, 0.06}) {
     for (const SurfPlaneOptions& o : {own, SurfPlaneOptions{}}) {
       Eigen::Vector2d edge_sum = Eigen::Vector2d::Zero(), plain_sum = Eigen::Vector2d::Zero();
@@ -254,7 +254,7 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
         for (const auto& p : pts)
           if (p.head<2>().norm() <= 0.15) plain_sum += 4.0 * p.head<2>() / (0.15 * 0.15);
       }
-      std::cout << "map edge at x = " << end << ", gradient_radius_factor " << o.gradient_radius_factor
+      std::cout << "map edge at x = " << end << ", tilt_radius_factor " << o.tilt_radius_factor
                 << ": mean |dK| " << (edge_sum / seeds).norm() / expected << " of the linear layer's, plain moment "
                 << (plain_sum / seeds).norm() / expected << "\n";
       EXPECT_LT((edge_sum / seeds).norm(), 0.3 * expected) << "the map's edge is not a change of density";
@@ -263,14 +263,14 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
   }
 }
 
-// The fitter measures ∇K over a disc gradient_radius_factor times wider and scales it to
+// The fitter measures ∇K over a disc tilt_radius_factor times wider and scales it to
 // the fit's disc: the same mean on a linear density, with the noise about (1/1.5)² as
 // large at 1.5 (a gradient's noise falls as the disc's radius squared).
-TEST(SurfPlane, AWiderGradientDiscKeepsTheMeanAndLowersTheNoise) {
+TEST(SurfPlane, AWiderTiltDiscKeepsTheGradientsMeanAndLowersItsNoise) {
   SurfPlaneOptions own;
-  own.gradient_radius_factor = 1.0;
+  own.tilt_radius_factor = 1.0;
   const SurfPlaneOptions wide;  // the default, 1.5
-  ASSERT_DOUBLE_EQ(wide.gradient_radius_factor, 1.5);
+  ASSERT_DOUBLE_EQ(wide.tilt_radius_factor, 1.5);
   const int seeds = 20;
   Eigen::Vector2d sum_own = Eigen::Vector2d::Zero(), sum_wide = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> g_own, g_wide;
@@ -278,7 +278,7 @@ TEST(SurfPlane, AWiderGradientDiscKeepsTheMeanAndLowersTheNoise) {
     const auto pts = layer(0.1, 0.0, [](double x) { return 2.5 + 5.0 * x; }, 0.0, 0.005, seed);
     const SurfPlane a = fitAt(pts, 0, 0, own), b = fitAt(pts, 0, 0, wide);
     ASSERT_TRUE(a.valid() && b.valid());
-    EXPECT_EQ(a.normal, b.normal) << "the fit itself does not change";
+    EXPECT_NEAR(a.z(), b.z(), 1e-12) << "the height is the fit disc's";
     g_own.push_back(a.density_gradient);
     g_wide.push_back(b.density_gradient);
     sum_own += a.density_gradient;
@@ -294,6 +294,36 @@ TEST(SurfPlane, AWiderGradientDiscKeepsTheMeanAndLowersTheNoise) {
     var_wide += (g_wide[i] - mean_wide).squaredNorm();
   }
   EXPECT_LT(std::sqrt(var_wide), 0.7 * std::sqrt(var_own)) << "expected about 0.44";
+}
+
+// The fitter tilts the plane to the band's points of the wider disc: on a sloped layer of
+// vegetation returns (exponential depth, 3 cm mean) the tilt error's RMS falls about as
+// the disc radius⁻² (0.44 at 1.5 radii; measured 1.59° → 0.71°), while the height at the
+// centre stays the fit disc's.
+TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
+  SurfPlaneOptions own;
+  own.tilt_radius_factor = 1.0;
+  const SurfPlaneOptions wide;  // the default, 1.5
+  const Eigen::Vector3d truth = Eigen::Vector3d(-0.2, 0.1, 1.0).normalized();  // z = 0.2 x − 0.1 y
+  const int seeds = 40;
+  double sq_own = 0.0, sq_wide = 0.0;
+  Eigen::Vector3d sum_own = Eigen::Vector3d::Zero(), sum_wide = Eigen::Vector3d::Zero();
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    const auto pts = layer(0.2, -0.1, [](double) { return 2.5; }, 0.03, 0.005, seed);
+    const SurfPlane a = fitAt(pts, 0, 0, own), b = fitAt(pts, 0, 0, wide);
+    ASSERT_TRUE(a.valid() && b.valid());
+    EXPECT_NEAR(a.z(), b.z(), 1e-12) << "the height is the fit disc's";
+    sq_own += std::pow(std::acos(std::min(1.0, a.normal.dot(truth))), 2);
+    sq_wide += std::pow(std::acos(std::min(1.0, b.normal.dot(truth))), 2);
+    sum_own += a.normal - truth;
+    sum_wide += b.normal - truth;
+  }
+  const double rms_own = std::sqrt(sq_own / seeds), rms_wide = std::sqrt(sq_wide / seeds);
+  std::cout << "tilt error RMS: own disc " << rms_own * 180.0 / M_PI << "°, 1.5 radii " << rms_wide * 180.0 / M_PI
+            << "°; bias own " << (sum_own / seeds).transpose() << ", wide " << (sum_wide / seeds).transpose() << "\n";
+  EXPECT_LT(rms_wide, 0.7 * rms_own);
+  // Both over-tilt this one-sided layer (measured: 1.0° on the own disc, 0.5° at 1.5 radii).
+  EXPECT_LT((sum_wide / seeds).norm(), (sum_own / seeds).norm()) << "the wider disc's bias is smaller";
 }
 
 // Inside a trunk the map has no ground, only the canopy 4 m up: measured from the lowest

@@ -35,11 +35,12 @@ struct SurfPlaneOptions {
   /// cell's median distance), clamped to [inlier_threshold, 4 inlier_threshold]; 0 keeps
   /// the RANSAC band, inlier_threshold.
   double refine_sigmas = 2.5;
-  /// SurfPlaneFitter::fit measures density_gradient over the map's points within this many
-  /// times `radius` (>= 1; 1: the fit's own points). The gradient's noise falls about as
-  /// (disc radius)⁻², and vegetation height changes over metres. fitSurfPlane() measures it
-  /// over the points it is given.
-  double gradient_radius_factor = 1.5;
+  /// SurfPlaneFitter::fit sets the plane's tilt, and measures density_gradient, over the
+  /// map's points within this many times `radius` (>= 1; 1: the fit's own points); the
+  /// height at the centre stays that of the fit over `radius`. Tilt and gradient noise fall
+  /// about as (disc radius)⁻², while the ground's slope and the vegetation's height change
+  /// over metres. fitSurfPlane() uses the points it is given for both.
+  double tilt_radius_factor = 1.5;
   /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
   /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
   /// Inside a trunk the map holds only the canopy, metres up: with the floor taken outside
@@ -48,6 +49,9 @@ struct SurfPlaneOptions {
   /// lose points.
   double floor_window = 0.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
+
+  /// Radius of the disc the tilt is fitted over, metres: max(1, tilt_radius_factor) × radius.
+  double tiltRadius() const { return (tilt_radius_factor > 1.0 ? tilt_radius_factor : 1.0) * radius; }
 
   /// \throws InputError naming the first invalid field and its value.
   void validate() const;
@@ -82,8 +86,8 @@ struct SurfPlane {
   /// a disc reaching past the map's edge or into a hole reads no gradient from its missing
   /// side. Cells empty by chance count as holes, which lowers it where points are sparse
   /// (11% on the unit test's layer). 0 on a uniform density. SurfPlaneFitter::fit
-  /// measures it over a disc gradient_radius_factor times larger, with this plane's
-  /// overhead rule, and scales it to this disc's K.
+  /// measures it over the tilt's disc (tiltRadius()), with this plane's overhead rule, and
+  /// scales it to this disc's K.
   Eigen::Vector2d density_gradient = Eigen::Vector2d::Zero();
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }
@@ -134,9 +138,12 @@ class SurfPlaneFitter {
   /// \throws InputError if the options are invalid. The map must outlive the fitter.
   SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options);
 
-  /// The Surf-Plane at input-frame (x, y); the result is in the input frame. The RANSAC
-  /// seed is mixed from options.seed and (x, y), so the same query gives the same plane in
-  /// any order and on any thread.
+  /// The Surf-Plane at input-frame (x, y); the result is in the input frame. Fitted as
+  /// fitSurfPlane() does over the points within options.radius, then tilted to the
+  /// least-squares plane of the points within options.tiltRadius() in the fit's band
+  /// (refitted until the normal settles, no steeper than max_tilt), through the fit's centre
+  /// height. The RANSAC seed is mixed from options.seed and (x, y), so the same query gives
+  /// the same plane in any order and on any thread.
   SurfPlane fit(double x, double y) const;
 
   /// As fit(x, y), with `workspace`'s buffers (no allocation once warm).
