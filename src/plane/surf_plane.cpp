@@ -77,19 +77,21 @@ struct Moments {
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
 };
 
-// The least-squares plane of the moments' points: the eigenvector of the smallest
-// eigenvalue of their covariance. False (and `plane` left) when they do not span a plane.
+// The plane z = a x + b y + c through the moments' points with the least squared vertical
+// residuals. Vertical, not orthogonal: vegetation returns scatter in depth, vertically, and
+// an orthogonal (principal-component) fit of vertically scattered points on a slope comes
+// out steeper than the slope (on the unit test's sloped layer 1.0° over the plane radius,
+// against 0.2° for this fit). False (and `plane` left) when the points' xy positions are
+// colinear.
 bool planeFromMoments(const Moments& m, Plane& plane) {
   if (m.count < 3.0) return false;
   const Eigen::Vector3d mean = m.sum / m.count;
   const Eigen::Matrix3d cov = m.second / m.count - mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(cov);  // closed form: 95 against the iterative solver's 300 ns here
-  const Eigen::Vector3d& ev = eig.eigenvalues();  // ascending
-  if (!(ev(1) > 1e-12 * std::max(ev(2), 1e-300))) return false;  // colinear inliers
-  Eigen::Vector3d n = eig.eigenvectors().col(0);
-  if (n.z() < 0.0) n = -n;
-  if (!(n.z() > 1e-6)) return false;  // vertical: has no height at (x, y)
+  const Eigen::Matrix2d cov_xy = cov.topLeftCorner<2, 2>();
+  if (!(cov_xy.determinant() > 1e-12 * cov_xy.trace() * cov_xy.trace())) return false;
+  const Eigen::Vector2d slope = cov_xy.ldlt().solve(cov.topRightCorner<2, 1>());  // (a, b)
+  const Eigen::Vector3d n = Eigen::Vector3d(-slope.x(), -slope.y(), 1.0).normalized();
+  if (!(n.z() > 1e-6)) return false;  // nearly vertical: no usable height at (x, y)
   plane.n = n;
   plane.d = -n.dot(mean);
   return true;

@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
 #include <functional>
@@ -80,6 +81,8 @@ TEST(TerrainProblem, WiresSpaceCheckerGoalObjectiveAndContext) {
 
 TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // Seeded: unseeded, one full ctest run ended without a path (0 of 25 repeats alone did).
+  ompl::RNG::setSeed(1);
   const auto p = makeTerrainProblem(inputsOn(test::wallTerrain()));
   const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
   planner->setProblemDefinition(p.pdef);

@@ -298,7 +298,7 @@ TEST(SurfPlane, AWiderTiltDiscKeepsTheGradientsMeanAndLowersItsNoise) {
 
 // The fitter tilts the plane to the band's points of the wider disc: on a sloped layer of
 // vegetation returns (exponential depth, 3 cm mean) the tilt error's RMS falls about as
-// the disc radius⁻² (0.44 at 1.5 radii; measured 1.59° → 0.71°), while the height at the
+// the disc radius⁻² (0.44 at 1.5 radii; measured 1.13° → 0.48°), while the height at the
 // centre stays the fit disc's.
 TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
   SurfPlaneOptions own;
@@ -322,8 +322,10 @@ TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
   std::cout << "tilt error RMS: own disc " << rms_own * 180.0 / M_PI << "°, 1.5 radii " << rms_wide * 180.0 / M_PI
             << "°; bias own " << (sum_own / seeds).transpose() << ", wide " << (sum_wide / seeds).transpose() << "\n";
   EXPECT_LT(rms_wide, 0.7 * rms_own);
-  // Both over-tilt this one-sided layer (measured: 1.0° on the own disc, 0.5° at 1.5 radii).
-  EXPECT_LT((sum_wide / seeds).norm(), (sum_own / seeds).norm()) << "the wider disc's bias is smaller";
+  // The refits take vertical residuals, as the returns scatter: no bias beyond a third of
+  // the noise (measured 0.18 and 0.16 of it; an orthogonal fit over-tilted by 0.65 and 0.69).
+  EXPECT_LT((sum_own / seeds).norm(), rms_own / 3.0) << "the own disc's tilt is biased";
+  EXPECT_LT((sum_wide / seeds).norm(), rms_wide / 3.0) << "the wider disc's tilt is biased";
 }
 
 // Inside a trunk the map has no ground, only the canopy 4 m up: measured from the lowest

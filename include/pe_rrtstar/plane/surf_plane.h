@@ -117,8 +117,10 @@ class SurfPlaneWorkspace {
 /// rejected), then least-squares refinement on the inliers, so a trunk or a stone in the
 /// cylinder does not tilt the plane; then a last least-squares fit over the band that the
 /// points' own spread sets (refine_sigmas), so that the whole layer of vegetation returns
-/// sets the tilt, not a one-cell slice of it. The normal points up. Variances, over the K points of
-/// the cylinder that are not overhead (see overhead_clearance):
+/// sets the tilt, not a one-cell slice of it. The least-squares fits minimise vertical
+/// residuals, since returns scatter vertically through vegetation. The normal points up.
+/// Variances, over the K points of the cylinder that are not overhead (see
+/// overhead_clearance):
 ///   σ²_z = Σ_k (z_k − z_plane(x_k, y_k))² / (K−1),
 ///   σ²_roll = κ_r Σ_k [n·(p_k − c)]² / (K−1), σ²_pitch likewise with κ_p.
 /// The paper writes z_Surf (the centre height) in σ²_z; we use the plane's height at each
