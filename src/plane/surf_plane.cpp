@@ -135,7 +135,6 @@ struct Columns {
       z(k) = p.z();
     }
   }
-  std::size_t size() const { return static_cast<std::size_t>(x.size()); }
 };
 
 // refine() over columns: kLanes points at a time in Eigen's (vectorised) packets, summed

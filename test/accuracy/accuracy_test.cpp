@@ -81,7 +81,8 @@ TEST_P(AccuracyOnPreset, TiltTrendDoesNotReadTheMapEdgeAsATilt) {
 // calibrate_angles (off by default) against the truth, on the Surf-Plane as the paper fits
 // it (one-cell band over its own disc, no tilt trend), whose residuals understate its tilt
 // error most: the fused angles away from the drive get closer to the true ground's (roll
-// and pitch squared errors summed). With the defaults it no longer does on every seed (docs/accuracy.md).
+// and pitch squared errors summed). With the defaults it no longer does on every seed
+// (docs/accuracy.md).
 TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
   EstimatorParameters paper_surf;
   paper_surf.surf.refine_sigmas = 0.0;
