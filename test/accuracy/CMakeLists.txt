@@ -19,3 +19,12 @@ unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
 add_executable(isprs_study isprs_study.cpp)
 target_include_directories(isprs_study SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(isprs_study PRIVATE pe_rrtstar::core ${PCL_LIBRARIES})
+
+# The study's bad input: a usage error naming the problem (exit 2), before any scene is built.
+foreach(bad "seeds;--seeds;x;is not an integer" "option;--help;unknown option" "set;--set;rigid_height=0;rigid_height"
+            "preset;--presets;moon;unknown scene preset")
+  list(POP_FRONT bad name)
+  list(POP_BACK bad expected)
+  add_test(NAME accuracy_study.bad_${name} COMMAND accuracy_study ${bad})
+  set_tests_properties(accuracy_study.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()

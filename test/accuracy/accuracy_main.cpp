@@ -3,10 +3,12 @@
 
 #include "accuracy_study.h"
 
+#include "pe_rrtstar/scene/preset.h"
+
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 using namespace pe_rrtstar;
@@ -27,23 +29,45 @@ void row(const char* preset, const char* what, const study::ModeErrors& m) {
               deg(m.rmse_pitch), m.no_surface);
 }
 
+// A whole decimal integer >= minimum, or std::invalid_argument naming the option.
+int parseInt(const char* option, const std::string& text, int minimum) {
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(text, &used);
+  } catch (const std::logic_error&) {  // not a number, or out of int's range
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || v < minimum)
+    throw std::invalid_argument(std::string(option) + " '" + text + "' is not an integer >= " + std::to_string(minimum));
+  return v;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 5, first_seed = 1;
   std::vector<std::string> presets = {"hillside", "garden", "park"};
   EstimatorParameters base;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string value = argv[i + 1];
-    if (!std::strcmp(argv[i], "--seeds")) seeds = std::stoi(value);
-    else if (!std::strcmp(argv[i], "--first-seed")) first_seed = std::stoi(value);
-    else if (!std::strcmp(argv[i], "--presets")) presets = split(value);
-    else if (!std::strcmp(argv[i], "--set") && value.find('=') != std::string::npos)
-      base.set(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
-    else {
-      std::fprintf(stderr, "usage: accuracy_study [--seeds N] [--first-seed S] [--presets a,b,c] [--set NAME=VALUE]...\n");
-      return 2;
+  const char* usage = "usage: accuracy_study [--seeds N] [--first-seed S] [--presets a,b,c] [--set NAME=VALUE]...\n";
+  try {
+    for (int i = 1; i < argc; i += 2) {
+      const std::string option = argv[i];
+      if (option != "--seeds" && option != "--first-seed" && option != "--presets" && option != "--set")
+        throw std::invalid_argument("unknown option '" + option + "'");
+      if (i + 1 >= argc) throw std::invalid_argument(option + " has no value");
+      const std::string value = argv[i + 1];
+      if (option == "--seeds") seeds = parseInt("--seeds", value, 1);
+      else if (option == "--first-seed") first_seed = parseInt("--first-seed", value, 0);
+      else if (option == "--presets") presets = split(value);
+      else if (value.find('=') != std::string::npos) base.set(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
+      else throw std::invalid_argument("--set '" + value + "' is not NAME=VALUE");
     }
+    base.validate();
+    for (const auto& preset : presets) presetSpec(preset);  // an unknown name fails here, before any work
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "accuracy_study: %s\n%s", e.what(), usage);
+    return 2;
   }
   std::printf("| preset | estimate | points | z RMSE (cm) | roll RMSE (°) | pitch RMSE (°) | no surface |\n"
               "| --- | --- | --- | --- | --- | --- | --- |\n");
