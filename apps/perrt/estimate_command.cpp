@@ -80,7 +80,7 @@ nlohmann::json trendJson(const pe_rrtstar::VegetationDepth& depth) {
 }
 
 // The Surf-Plane's tilt in its density gradient (null without one): the EP-Plane's
-// gradient is the Surf-Plane's less slope·∇K.
+// gradient is the Surf-Plane's less slope·∇K, shortened to at most 4Ĥ/radius.
 nlohmann::json tiltJson(const pe_rrtstar::TiltTrend& t) {
   if (t.contacts == 0) return nullptr;
   return {{"slope", t.slope}, {"slope_variance", t.slope_variance}, {"radius", t.radius},

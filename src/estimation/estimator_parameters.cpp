@@ -88,6 +88,7 @@ const std::vector<Entry>& table() {
       real("floor_window", "points more than overhead_clearance above the lowest return within this distance are left out before the Surf-Plane fit, m (0: off)", [](auto& p) -> auto& { return p.surf.floor_window; }),
       count("min_points", "fewer map points in the disc: no Surf-Plane", [](auto& p) -> auto& { return p.surf.min_points; }),
       real("overhead_clearance", "points higher above the Surf-Plane are overhead (canopy), ignored, m", [](auto& p) -> auto& { return p.surf.overhead_clearance; }),
+      real("rigid_height", "a column of the density gradient's disc with a point higher above the Surf-Plane is rigid (a trunk's side) and left out of the gradient, m", [](auto& p) -> auto& { return p.surf.rigid_height; }),
       real("kappa_roll", "kappa_r of the Surf-Plane's roll variance, rad^2/m^2", [](auto& p) -> auto& { return p.surf.kappa_roll; }),
       real("kappa_pitch", "kappa_p of the Surf-Plane's pitch variance, rad^2/m^2", [](auto& p) -> auto& { return p.surf.kappa_pitch; }),
       real("h_crit", "vegetation height above which a location is an obstacle, m", [](auto& p) -> auto& { return p.traversability.h_crit; }),

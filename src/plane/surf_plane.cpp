@@ -279,6 +279,13 @@ Eigen::Vector2d gradientFromMoments(double points, const Eigen::Vector2d& first,
   return M_PI * radius * radius * spread.ldlt().solve(first - points * mean);
 }
 
+// One cell of the ∇K grid: its points' count and first moment about the disc's centre
+// (m), and whether a point in it stands more than rigid_height above the plane.
+struct GradientCell {
+  float count = 0.0f, x = 0.0f, y = 0.0f;
+  bool rigid = false;
+};
+
 // The disc's points binned by xy cell of its bounding square. A surface seen from above
 // has one height per (x, y), so RANSAC both draws its samples cell-first and scores
 // candidates by the cells their inliers cover: a trunk, whose many points stack over few
@@ -440,7 +447,7 @@ struct SurfPlaneWorkspace::Buffers {
   std::vector<Eigen::Vector3f> wide;       // the map's points of the wider tilt disc
   Columns disc;                            // the tilt disc's points, centred, as columns
   DiscCells gradient_cells;                // the tilt disc's grid for ∇K (own clip cache)
-  std::vector<std::uint8_t> gradient_covered;  // by cell: holds a point that is not overhead
+  std::vector<GradientCell> gradient_sums;  // by cell of gradient_cells
 };
 
 SurfPlaneWorkspace::SurfPlaneWorkspace() : buffers_(std::make_unique<Buffers>()) {}
@@ -464,6 +471,7 @@ void SurfPlaneOptions::validate() const {
     invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
   if (!(tilt_radius_factor >= 1.0) || !std::isfinite(tilt_radius_factor))
     invalid("tilt_radius_factor", tilt_radius_factor, "must be finite and >= 1");
+  if (!(rigid_height > 0.0)) invalid("rigid_height", rigid_height, "must be > 0 m (infinity: off)");
   if (!(floor_window >= 0.0) || !std::isfinite(floor_window))
     invalid("floor_window", floor_window, "must be finite and >= 0 m (0: off)");
 }
@@ -515,26 +523,36 @@ Eigen::Vector2d densityGradientOver(const Columns& disc, double radius, const Ei
                                     const SurfPlaneOptions& options, SurfPlaneWorkspace::Buffers& buffers) {
   DiscCells& cells = buffers.gradient_cells;
   cells.prepare(radius, options.inlier_threshold);
-  std::vector<std::uint8_t>& covered_cells = buffers.gradient_covered;
-  covered_cells.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), 0);
+  std::vector<GradientCell>& sums = buffers.gradient_sums;
+  sums.assign(static_cast<std::size_t>(cells.side()) * static_cast<std::size_t>(cells.side()), GradientCell{});
   // In float, as the columns are: the sums are of a few thousand points within a metre.
-  const float above = static_cast<float>(options.overhead_clearance * n.z() + n.z() * z_center);
+  // n·p − n_z z_center is a point's height above the plane times n_z.
   const float nx = static_cast<float>(n.x()), ny = static_cast<float>(n.y()), nz = static_cast<float>(n.z());
-  float count = 0.0f, first_x = 0.0f, first_y = 0.0f;
+  const float above = static_cast<float>(n.z() * (options.overhead_clearance + z_center));
+  const float rigid = static_cast<float>(n.z() * (options.rigid_height + z_center));
   for (Eigen::Index k = 0; k < disc.x.size(); ++k) {
-    const float x = disc.x(k), y = disc.y(k);
-    if (!(nx * x + ny * y + nz * disc.z(k) <= above)) continue;
-    first_x += x;
-    first_y += y;
-    count += 1.0f;
-    covered_cells[static_cast<std::size_t>(cells.indexOf(x, y))] = 1;
+    const float x = disc.x(k), y = disc.y(k), h = nx * x + ny * y + nz * disc.z(k);
+    if (!(h <= above)) continue;
+    GradientCell& cell = sums[static_cast<std::size_t>(cells.indexOf(x, y))];
+    cell.count += 1.0f;
+    cell.x += x;
+    cell.y += y;
+    cell.rigid = cell.rigid || h > rigid;
   }
-  const Eigen::Vector2d first(first_x, first_y);
+  // A rigid column is a hole in the layer: its points and its area are both left out, so
+  // the density of the rest is measured as if it were not there.
+  float count = 0.0f, first_x = 0.0f, first_y = 0.0f;
   ClippedCell covered;
-  for (std::size_t c = 0; c < covered_cells.size(); ++c)
-    if (covered_cells[c] != 0) covered += cells.clipped(c);
+  for (std::size_t c = 0; c < sums.size(); ++c) {
+    const GradientCell& cell = sums[c];
+    if (cell.count == 0.0f || cell.rigid) continue;
+    count += cell.count;
+    first_x += cell.x;
+    first_y += cell.y;
+    covered += cells.clipped(c);
+  }
   const double shrink = (options.radius * options.radius) / (radius * radius);
-  return shrink * gradientFromMoments(count, first, covered, radius);
+  return shrink * gradientFromMoments(count, Eigen::Vector2d(first_x, first_y), covered, radius);
 }
 
 // RANSAC and the least-squares refinements of the fit over `pts` (centred frame). False

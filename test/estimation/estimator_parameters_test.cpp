@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 
 namespace pe_rrtstar {
 namespace {
@@ -50,6 +52,9 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_DOUBLE_EQ(p.surf.tilt_radius_factor, 2.0);
   p.set("floor_window", "0");
   EXPECT_DOUBLE_EQ(p.surf.floor_window, 0.0);
+  p.set("rigid_height", "inf");  // every column kept
+  EXPECT_EQ(p.surf.rigid_height, INFINITY);
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
@@ -89,13 +94,16 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
   p = {};
   p.set("refine_sigmas", "-2.5");
   EXPECT_THROW(p.validate(), InputError);
-  p = {};
-  p.set("tilt_radius_factor", "0.5");
-  try {
-    p.validate();
-    ADD_FAILURE() << "tilt_radius_factor 0.5 accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tilt_radius_factor"), std::string::npos) << e.what();
+  // Rejected by validate(), with the name in the message.
+  for (const auto& [name, value] : {std::pair<std::string, std::string>{"tilt_radius_factor", "0.5"}, {"rigid_height", "0"}}) {
+    p = {};
+    p.set(name, value);
+    try {
+      p.validate();
+      ADD_FAILURE() << name << " " << value << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include "pe_rrtstar/plane/orientation.h"
 #include "test_clouds.h"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,18 +44,51 @@ TEST(TiltTrend, RecoversTheSlopeAndItsVariance) {
 
 // A layer of depth H over a disc of radius r cannot tilt by more than H/r and stay above
 // the ground; within that the line applies unchanged.
-TEST(TiltTrend, TheDepthOverTheRadiusBoundsTheTilt) {
+TEST(TiltTrend, FourTimesTheDepthOverTheRadiusBoundsTheTilt) {
   TiltTrend t;
   t.slope = 4e-4;
   t.radius = 0.15;
   t.contacts = 100;
   const Eigen::Vector2d g(3000.0, -1000.0), line = 4e-4 * g;  // |line| = 1.265
-  EXPECT_TRUE(t.tilt(g, 1.0).isApprox(line));                  // bound 6.7: not reached
-  const Eigen::Vector2d bounded = t.tilt(g, 0.06);             // bound 0.4
+  EXPECT_TRUE(t.tilt(g, 0.06).isApprox(line));                 // bound 1.6: not reached
+  const Eigen::Vector2d bounded = t.tilt(g, 0.015);            // bound 0.4
   EXPECT_NEAR(bounded.norm(), 0.4, 1e-12);
   EXPECT_NEAR(bounded.normalized().dot(line.normalized()), 1.0, 1e-12) << "same direction";
   EXPECT_EQ(t.tilt(g, -0.05), Eigen::Vector2d::Zero()) << "a negative depth is none";
   EXPECT_EQ(t.tilt(g, 0.0), Eigen::Vector2d::Zero());
+}
+
+// The bound's two facts, on the least-squares plane z = c + gᵀp of a depth field sampled on
+// a fine grid over the disc: a step of depth D over half the disc (mean Ĥ = D/2) tilts it by
+// 16Ĥ/(3πr), more than Ĥ/r; depth on a short arc of the rim alone comes near 4Ĥ/r.
+TEST(TiltTrend, TheBoundIsTheSteepestLeastSquaresTiltOfALayer) {
+  const double r = 0.15;
+  auto fit = [r](auto depth) {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    double mean = 0.0;
+    int n = 0;
+    for (double x = -r; x <= r; x += r / 400.0) {
+      for (double y = -r; y <= r; y += r / 400.0) {
+        if (x * x + y * y > r * r) continue;
+        const Eigen::Vector3d a(1.0, x, y);
+        const double d = depth(x, y);
+        normal += a * a.transpose();
+        rhs += a * d;
+        mean += d;
+        ++n;
+      }
+    }
+    const Eigen::Vector3d c = normal.ldlt().solve(rhs);
+    return std::make_pair(Eigen::Vector2d(c(1), c(2)).norm(), mean / n);
+  };
+  const auto [step_tilt, step_mean] = fit([](double x, double) { return x > 0.0 ? 0.2 : 0.0; });
+  EXPECT_NEAR(step_tilt, 16.0 * step_mean / (3.0 * M_PI * r), 0.01 * step_tilt);
+  EXPECT_GT(step_tilt, 1.6 * step_mean / r);
+  const auto [rim_tilt, rim_mean] =
+      fit([r](double x, double y) { return std::hypot(x, y) > 0.97 * r && std::abs(std::atan2(y, x)) < 0.3 ? 1.0 : 0.0; });
+  EXPECT_GT(rim_tilt, 0.9 * 4.0 * rim_mean / r) << "an arc of the rim comes near the bound";
+  EXPECT_LT(rim_tilt, 4.0 * rim_mean / r);
 }
 
 // A ∇K measured with noise of the same spread as its signal: least squares halves the slope
@@ -132,16 +166,16 @@ TEST(TiltTrend, EpPlaneTakesTheTiltOffTheSurfPlane) {
   EXPECT_EQ(a.z, b.z) << "the tilt moves the angles only";
 
   // The same with the bound of a 0.15 m disc and a gradient whose line would tilt by more
-  // than the predicted depth allows: the correction is shortened to depth / r.
+  // than the predicted depth allows: the correction is shortened to 4 depth / r.
   tilt.radius = 0.15;
   const VegetationDepth bounded(xy, depth, noise, GpFitOptions{}, nullptr, {}, {}, tilt);
-  surf.density_gradient = 10.0 * density;
+  surf.density_gradient = 40.0 * density;
   const PlaneEstimate c = bounded.epPlane(surf);
   const double h = surf.z() - c.z;  // the predicted depth there, about 0.1 m
   ASSERT_GT(h, 0.05);
   const Eigen::Vector2d line = 4e-4 * surf.density_gradient;
-  ASSERT_GT(line.norm(), h / 0.15);
-  const RollPitch short_want = rollPitchFromGradient(g - line * ((h / 0.15) / line.norm()));
+  ASSERT_GT(line.norm(), 4.0 * h / 0.15);
+  const RollPitch short_want = rollPitchFromGradient(g - line * ((4.0 * h / 0.15) / line.norm()));
   EXPECT_NEAR(c.roll, short_want.roll, 1e-12);
   EXPECT_NEAR(c.pitch, short_want.pitch, 1e-12);
 }

@@ -189,6 +189,11 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   expectInvalid(o, "tilt_radius_factor");
   o.tilt_radius_factor = NAN;
   expectInvalid(o, "tilt_radius_factor");
+  o = {};
+  o.rigid_height = 0.0;
+  expectInvalid(o, "rigid_height");
+  o.rigid_height = NAN;
+  expectInvalid(o, "rigid_height");
 }
 
 // Returns in 2 cm cells (one jittered point each, like a voxelised map) over a 0.6 m square
@@ -261,6 +266,36 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
       EXPECT_LT((edge_sum / seeds).norm(), 0.3 * (plain_sum / seeds).norm());
     }
   }
+}
+
+// A trunk outside the fit's disc but inside the wider ∇K disc: its side, a metre of points
+// stacked over a few cells, would read as a steep change of density. Its columns reach
+// higher than rigid_height above the plane, so they are left out with their area, and ∇K
+// stays the grass's.
+TEST(SurfPlane, ATrunkInTheWiderDiscIsLeftOutOfTheDensityGradient) {
+  const double expected = M_PI * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);  // as in the test above
+  const Eigen::Vector2d at(0.19, 0.0);  // the trunk's side is 0.16-0.22 m from the query
+  SurfPlaneOptions keep_all;
+  keep_all.rigid_height = INFINITY;
+  const int seeds = 10;
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero(), shift_kept = Eigen::Vector2d::Zero();
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    const auto grass = layer(0.1, 0.0, [](double) { return 2.5; }, 0.0, 0.005, seed);
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& p : grass)
+      if ((p.head<2>() - at).norm() > 0.03) pts.push_back(p);
+    for (const auto& p : test::trunk(at.x(), at.y(), 0.03, 0.1 * at.x() - 0.05, 0.1 * at.x() + 1.0, 0.02))
+      pts.push_back(p);
+    const SurfPlane free = fitAt(grass, 0, 0), with = fitAt(pts, 0, 0), kept = fitAt(pts, 0, 0, keep_all);
+    ASSERT_TRUE(free.valid() && with.valid() && kept.valid());
+    EXPECT_EQ(with.points, free.points) << "the trunk is outside the fit's disc";
+    shift += with.density_gradient - free.density_gradient;
+    shift_kept += kept.density_gradient - free.density_gradient;
+  }
+  std::cout << "trunk in the wider disc: mean dK shift " << (shift / seeds).norm() / expected
+            << " of the linear layer's, with every column kept " << (shift_kept / seeds).norm() / expected << "\n";
+  EXPECT_LT((shift / seeds).norm(), 0.1 * expected);
+  EXPECT_GT(shift_kept.x() / seeds, 0.5 * expected) << "the test's trunk is not one ∇K would see";
 }
 
 // The fitter measures ∇K over a disc tilt_radius_factor times wider and scales it to

@@ -69,17 +69,18 @@ DepthTrend fitDepthTrend(const Eigen::VectorXd& feature, const Eigen::VectorXd& 
 /// ∇K is itself noisy, the least-squares slope is shrunk toward 0 by that noise (regression
 /// dilution), which is the slope that best predicts the tilt from a noisy ∇K.
 ///
-/// The tilt is bounded by the vegetation's depth: a layer of depth Ĥ at the centre whose
-/// height changes linearly across the Surf-Plane's disc of radius r stays above the
-/// ground only if its gradient is at most Ĥ/r. At the sharp edge of a grass patch, or
-/// beside a bush, ∇K can be several times any seen along the drive while the Surf-Plane,
-/// fitted to one of the two levels, is hardly tilted; the unbounded line turned such spots
-/// into 50–70° slopes and flagged them as obstacles (measured, docs/accuracy.md).
+/// The tilt is bounded by the vegetation's depth. Over a disc of radius r, a least-squares
+/// plane tilts against the ground by (4/r²) times the first moment of the layer's depth
+/// about the centre (per unit area), which for a depth that is nowhere negative and has
+/// mean Ĥ is at most 4Ĥ/r (all of the depth at the rim). A ∇K that is no layer's (a map
+/// edge, a rigid column that got in) then cannot ask for any tilt. Ĥ/r, the bound of a
+/// layer whose top is itself a plane, is too tight where the depth steps, at a patch's
+/// edge: a step through the centre tilts the plane by 16Ĥ/(3πr) ≈ 1.7Ĥ/r (docs/accuracy.md).
 struct TiltTrend {
   double slope = 0.0;           ///< m/m per point/m (ideally DepthTrend::slope, m per point).
   double slope_variance = 0.0;  ///< Variance of the slope from the residuals, (m/m per point/m)².
   double max_gradient = 0.0;    ///< Longest ∇K among the contacts, points/m (for the record).
-  double radius = std::numeric_limits<double>::infinity();  ///< r of the bound, m (∞: none).
+  double radius = std::numeric_limits<double>::infinity();  ///< r of the bound 4Ĥ/r, m (∞: none).
   std::size_t contacts = 0;     ///< 0: no trend (no correction).
 
   /// The Surf-Plane's tilt against the ground at density gradient `g` where the
@@ -87,7 +88,7 @@ struct TiltTrend {
   Eigen::Vector2d tilt(const Eigen::Vector2d& g, double depth) const {
     const Eigen::Vector2d t = slope * g;
     if (!std::isfinite(radius)) return t;
-    const double bound = std::max(0.0, depth) / radius, length = t.norm();
+    const double bound = 4.0 * std::max(0.0, depth) / radius, length = t.norm();
     return length > bound ? Eigen::Vector2d(t * (bound / length)) : t;
   }
 };

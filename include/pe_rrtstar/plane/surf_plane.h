@@ -41,6 +41,13 @@ struct SurfPlaneOptions {
   /// about as (disc radius)⁻², while the ground's slope and the vegetation's height change
   /// over metres. fitSurfPlane() uses the points it is given for both.
   double tilt_radius_factor = 1.5;
+  /// A column of density_gradient's grid (inlier_threshold wide) holding a point more than
+  /// this above the plane, and not overhead, is rigid structure (a trunk's or a rock's
+  /// side) and is left out of density_gradient with its area, metres; infinity keeps every
+  /// column. Vegetation does not stand this far above its own top, and a trunk just outside
+  /// the fit's disc but inside the wider one would otherwise read as a steep change of
+  /// density.
+  double rigid_height = 0.3;
   /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
   /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
   /// Inside a trunk the map holds only the canopy, metres up: with the floor taken outside
@@ -86,8 +93,8 @@ struct SurfPlane {
   /// a disc reaching past the map's edge or into a hole reads no gradient from its missing
   /// side. Cells empty by chance count as holes, which lowers it where points are sparse
   /// (11% on the unit test's layer). 0 on a uniform density. SurfPlaneFitter::fit
-  /// measures it over the tilt's disc (tiltRadius()), with this plane's overhead rule, and
-  /// scales it to this disc's K.
+  /// measures it over the tilt's disc (tiltRadius()), with this plane's overhead rule and
+  /// without rigid columns (rigid_height), and scales it to this disc's K.
   Eigen::Vector2d density_gradient = Eigen::Vector2d::Zero();
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }
