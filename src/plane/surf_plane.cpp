@@ -512,7 +512,8 @@ void tiltOver(const Columns& disc, double band, const SurfPlaneOptions& options,
 // count grows with the disc's area. The points' first moment about the mean of the covered
 // part of the disc, Σ_k p_k − K x̄, divided by that part's second moment about its mean;
 // the covered part is the disc clipped to the inlier_threshold-sized cells that hold points
-// not more than overhead_clearance above the plane. On a fully covered disc this is
+// not more than overhead_clearance above the plane and none more than rigid_height above
+// it (a rigid column is left out, points and area). On a fully covered disc this is
 // 4 Σ_k p_k / r², exact for a linear density; a disc that reaches past the map's edge or
 // into a hole reads no gradient from its missing side. Cells empty by chance (a cell of the
 // fit is offset from the map's) count as holes, which makes it noisier and, where points are
