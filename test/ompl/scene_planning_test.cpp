@@ -47,10 +47,12 @@ constexpr double kSize = 20.0;
 // garden seed 2 without an exact path in this suite's RNG sequence once the sixth session's
 // estimator changed it (`perrt plan` on that scene at 0.5 s: 8 of 8 seeds exact).
 constexpr unsigned kIterations = 500;
+constexpr std::uint64_t kPlannerSeedBase = 7;
 constexpr double kRunawaySeconds = 60.0;
 
 // One generated scene with its map and ground truth, shared by the tests.
 struct TestScene {
+  std::uint64_t seed = 0;  ///< The generator's seed.
   pe_rrtstar::Scene scene;
   std::shared_ptr<const pe_rrtstar::PointCloudMap> map;
   std::unique_ptr<pe_rrtstar::GroundTruth> truth;
@@ -64,6 +66,7 @@ const TestScene& sceneOf(const std::string& preset, std::uint64_t seed) {
   options.resolution = kResolution;
   options.size_x = options.size_y = kSize;
   slot = std::make_unique<TestScene>();
+  slot->seed = seed;
   slot->scene = pe_rrtstar::generateScene(pe_rrtstar::presetSpec(preset), seed, options);
   slot->map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(slot->scene.points));
   const pe_rrtstar::SceneTerrain& t = slot->scene.terrain;
@@ -95,8 +98,21 @@ struct RunResult {
   double pe_cost = std::numeric_limits<double>::infinity();  ///< d/(1−τ) under the pe estimator
 };
 
+// Seeds the random numbers of every RNG created from here on. OMPL logs an error when the
+// sequence has already started; that matters only to RNGs created before, and a run
+// creates its planner and samplers after this, so the message is silenced.
+void reseed(std::uint_fast32_t seed) {
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed);
+  ompl::msg::setLogLevel(level);
+}
+
 // Plans as `perrt plan` does on the scene's scene.cfg (default robot and planner settings).
+// The planner's random sequence is seeded from the scene's seed, so a run is the same
+// whichever tests ran before it (alone under --gtest_filter, or in the whole suite).
 RunResult plan(const TestScene& s, const std::string& planner_name) {
+  reseed(static_cast<std::uint_fast32_t>(kPlannerSeedBase + s.seed));
   const pe_rrtstar::EstimatorMode mode = modeOf(planner_name);
   const auto params = parametersOf(s, mode);
   const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
@@ -141,7 +157,6 @@ class ScenePlanning : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(7);  // once, before any planner: the runs are one reproducible sequence
   }
 };
 
