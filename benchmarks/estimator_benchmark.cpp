@@ -1,7 +1,8 @@
 // One S-Plane estimate on the 2 cm hillside scene: cold (a cache miss computes the
 // Surf-Plane, both GPs, the fusion, the rigid-point share and τ) and cached; and, side by
 // side, cold with the Surf-Plane's tilt disc at tilt_radius_factor = Arg / 100 (100: the
-// fit's own disc) to price the wider disc.
+// fit's own disc) to price the wider disc, and cold in pf mode (the PF-RRT* baseline's
+// estimate: the Surf-Plane alone).
 
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
@@ -22,16 +23,22 @@ struct Fixture {
   Scene scene = generateScene(presetSpec("hillside"), 1);
   std::shared_ptr<const PointCloudMap> map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(scene.points));
   std::unique_ptr<SPlaneEstimator> estimator;
-  std::map<int, std::unique_ptr<SPlaneEstimator>> by_tilt_factor;  // key: factor × 100
+  std::unique_ptr<SPlaneEstimator> pf;
+  std::map<int, std::unique_ptr<SPlaneEstimator>> by_tilt_factor;  // key: factor × 100; not the default's
   std::vector<Eigen::Vector2d> queries;
 
   Fixture() {
     EstimatorParameters p;
     p.base_height = scene.spec.drive.base_height;
     estimator = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
+    EstimatorParameters surface_only = p;
+    surface_only.mode = EstimatorMode::kPf;
+    pf = std::make_unique<SPlaneEstimator>(map, scene.trajectory, surface_only);
     for (const int percent : kTiltFactors) {
-      p.surf.tilt_radius_factor = percent / 100.0;
-      by_tilt_factor[percent] = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
+      EstimatorParameters factor = p;
+      factor.surf.tilt_radius_factor = percent / 100.0;
+      if (factor.surf.tilt_radius_factor != p.surf.tilt_radius_factor)
+        by_tilt_factor[percent] = std::make_unique<SPlaneEstimator>(map, scene.trajectory, factor);
     }
     SplitMix64 rng(11);
     for (int i = 0; i < 100000; ++i)
@@ -59,9 +66,14 @@ void BM_EstimateCold(benchmark::State& state) { coldEstimates(state, *fixture().
 BENCHMARK(BM_EstimateCold);
 
 void BM_EstimateColdTiltFactor(benchmark::State& state) {
-  coldEstimates(state, *fixture().by_tilt_factor.at(static_cast<int>(state.range(0))));
+  const Fixture& f = fixture();
+  const auto it = f.by_tilt_factor.find(static_cast<int>(state.range(0)));
+  coldEstimates(state, it != f.by_tilt_factor.end() ? *it->second : *f.estimator);
 }
 BENCHMARK(BM_EstimateColdTiltFactor)->Arg(100)->Arg(150)->Arg(175)->Arg(200);
+
+void BM_EstimateColdPf(benchmark::State& state) { coldEstimates(state, *fixture().pf); }
+BENCHMARK(BM_EstimateColdPf);
 
 void BM_EstimateCached(benchmark::State& state) {
   auto& f = fixture();

@@ -90,9 +90,9 @@ void BM_CylinderQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_CylinderQuery);
 
-void BM_SurfPlaneFit(benchmark::State& state) {
+void fits(benchmark::State& state, const pe_rrtstar::SurfPlaneOptions& options) {
   const auto q = queries(4096);
-  const pe_rrtstar::SurfPlaneFitter fitter(map(), pe_rrtstar::SurfPlaneOptions{});
+  const pe_rrtstar::SurfPlaneFitter fitter(map(), options);
   pe_rrtstar::SurfPlaneWorkspace workspace;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -100,7 +100,18 @@ void BM_SurfPlaneFit(benchmark::State& state) {
     i = (i + 1) % q.size();
   }
 }
+
+void BM_SurfPlaneFit(benchmark::State& state) { fits(state, pe_rrtstar::SurfPlaneOptions{}); }
 BENCHMARK(BM_SurfPlaneFit);
+
+// The same fits without the density gradient, as the pf estimator and tilt_trend = 0 fit:
+// the difference is what ∇K costs.
+void BM_SurfPlaneFitWithoutDensityGradient(benchmark::State& state) {
+  pe_rrtstar::SurfPlaneOptions options;
+  options.measure_density_gradient = false;
+  fits(state, options);
+}
+BENCHMARK(BM_SurfPlaneFitWithoutDensityGradient);
 
 // The same fits without a workspace: what a caller pays for each fit allocating its buffers.
 void BM_SurfPlaneFitOwnBuffers(benchmark::State& state) {

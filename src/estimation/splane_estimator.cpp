@@ -38,7 +38,11 @@ SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const
   if (!map_ && params_.mode != EstimatorMode::kPro)
     throw InputError(std::string("estimator: mode '") + estimatorModeName(params_.mode) + "' needs a map");
   if (trajectory.empty()) throw InputError("estimator: the trajectory has no pose");
-  if (map_) fitter_.emplace(*map_, params_.surf);
+  if (map_) {
+    SurfPlaneOptions surf = params_.surf;
+    surf.measure_density_gradient = params_.mode == EstimatorMode::kPe && params_.tilt_trend;  // its only reader
+    fitter_.emplace(*map_, surf);
+  }
   pro_.emplace(trajectory, params_.base_height, params_.training, params_.gp);
   if (map_) map_height_variance_ = heightVariance(*map_);
   if (params_.mode == EstimatorMode::kPe) fitDepth();

@@ -576,7 +576,7 @@ bool fitCentred(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions&
 
 // The Surf-Plane of `points` around (x, y), its tilt set over `disc_points` (those within
 // `disc` >= options.radius, which include `points`) when that disc is wider, and its ∇K
-// measured over them.
+// measured over them unless options say not to.
 SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& disc_points,
                    double disc, double x, double y, const SurfPlaneOptions& options, std::uint64_t seed,
                    SurfPlaneWorkspace::Buffers& buffers) {
@@ -635,7 +635,8 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
-  result.density_gradient = densityGradientOver(columns, disc, plane.n, z_center, options, buffers);
+  if (options.measure_density_gradient)
+    result.density_gradient = densityGradientOver(columns, disc, plane.n, z_center, options, buffers);
   return result;
 }
 

@@ -268,6 +268,23 @@ TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
   }
 }
 
+// Without measure_density_gradient the fit is the same plane, with ∇K left zero.
+TEST(SurfPlane, NotMeasuringTheDensityGradientLeavesTheRestOfTheFit) {
+  const auto pts = layer(0.1, 0.0, [](double x) { return 2.5 + 10.0 * x; }, 0.05, 0.005, 3);
+  SurfPlaneOptions skip;
+  skip.measure_density_gradient = false;
+  const SurfPlane with = fitAt(pts, 0.01, -0.02), without = fitAt(pts, 0.01, -0.02, skip);
+  ASSERT_TRUE(with.valid() && without.valid());
+  EXPECT_GT(with.density_gradient.x(), 0.0) << "the layer's density grows along x";
+  EXPECT_EQ(without.density_gradient, Eigen::Vector2d::Zero());
+  EXPECT_EQ(without.center, with.center);
+  EXPECT_EQ(without.normal, with.normal);
+  EXPECT_EQ(without.var_z, with.var_z);
+  EXPECT_EQ(without.var_roll, with.var_roll);
+  EXPECT_EQ(without.points, with.points);
+  EXPECT_EQ(without.inliers, with.inliers);
+}
+
 // A trunk outside the fit's disc but inside the wider ∇K disc: its side, a metre of points
 // stacked over a few cells, would read as a steep change of density. Its columns reach
 // higher than rigid_height above the plane, so they are left out with their area, and ∇K

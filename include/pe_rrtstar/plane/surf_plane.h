@@ -48,6 +48,10 @@ struct SurfPlaneOptions {
   /// the fit's disc but inside the wider one would otherwise read as a steep change of
   /// density.
   double rigid_height = 0.3;
+  /// Whether fits measure density_gradient (false: it stays zero). It costs about a
+  /// quarter of a fit and only the tilt trend reads it, so SPlaneEstimator sets this from
+  /// its mode and tilt_trend, whatever it is given.
+  bool measure_density_gradient = true;
   /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
   /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
   /// Inside a trunk the map holds only the canopy, metres up: with the floor taken outside
