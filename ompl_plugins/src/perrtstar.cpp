@@ -149,6 +149,7 @@ void PERRTstar::clear() {
   ompl::geometric::InformedRRTstar::clear();
   if (obstacles_) obstacles_->clear();
   pruned_nodes_ = 0;
+  best_path_.clear();
 }
 
 bool PERRTstar::isStartMotion(const Motion* m) const {
@@ -199,11 +200,11 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
 }
 
 bool PERRTstar::sampleNearBestPath(ompl::base::State* state) {
-  std::vector<Eigen::Vector2d> polyline;
-  for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) polyline.push_back(xy(m->state));
+  if (best_path_.empty())
+    for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) best_path_.push_back(xy(m->state));
   std::vector<double> offset(2);
   rng_.uniformInBall(path_bias_radius_, offset);
-  setXY(state, pointAlongPolyline(polyline, rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
+  setXY(state, pointAlongPolyline(best_path_, rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
   return si_->satisfiesBounds(state);
 }
 
@@ -323,8 +324,12 @@ void PERRTstar::updateBestGoalMotion() {
   for (Motion* m : goalMotions_)
     if (best == nullptr || opt_->isCostBetterThan(m->cost, best->cost)) best = m;
   const bool lost = bestGoalMotion_ != nullptr && best == nullptr;
+  const ompl::base::Cost cost = best != nullptr ? best->cost : opt_->infiniteCost();
+  // A rewiring that changes the best path lowers its cost; a pruning of it kills its goal
+  // motion (bestGoalMotion_ is then null here).
+  if (best != bestGoalMotion_ || cost.value() != bestCost_.value()) best_path_.clear();
   bestGoalMotion_ = best;
-  bestCost_ = best != nullptr ? best->cost : opt_->infiniteCost();
+  bestCost_ = cost;
   if (lost) pdef_->clearSolutionPaths();
 }
 

@@ -212,6 +212,30 @@ TEST_F(PurnBranch, PathBiasedSamplesLieAroundTheBestPathUniformlyAlongIt) {
   EXPECT_NEAR(static_cast<double>(near_first) / inside, expected, 4.0 * std::sqrt(0.25 * 0.75 / inside));
 }
 
+// The planner keeps the best path between samples: once a cheaper goal branch becomes the
+// best path, the samples follow it and no longer the old one.
+TEST_F(PurnBranch, PathBiasedSamplesFollowTheBestPathWhenItChanges) {
+  ompl::RNG::setSeed(12);
+  planner->setPathBiasRadius(0.5);
+  TreeHarness::Motion* start = planner->addStart(1.0, 5.0);
+  TreeHarness::Motion* corner = planner->addChild(start, 5.0, 8.0);
+  planner->addChild(corner, 9.0, 5.0, true);
+  ompl::base::ScopedState<> state(scene.si);
+  const auto fartherThanRadius = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    int far = 0;
+    for (int i = 0; i < 200; ++i) {
+      planner->sampleNearPath(state.get());
+      far += distanceToSegment(Eigen::Vector2d(state[0], state[1]), a, b) > 0.5 + 1e-12;
+    }
+    return far;
+  };
+  EXPECT_GT(fartherThanRadius({1.0, 5.0}, {9.0, 5.0}), 0) << "samples around the detour via (5, 8)";
+  const double detour = planner->bestCost().value();
+  planner->addChild(start, 9.0, 5.2, true);
+  ASSERT_LT(planner->bestCost().value(), detour) << "the straight branch is not the cheaper one";
+  EXPECT_EQ(fartherThanRadius({1.0, 5.0}, {9.0, 5.2}), 0);
+}
+
 TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
   // A lattice gives GNAT many equal distances, where remove() can fail; every live motion
   // must still be found afterwards.

@@ -155,6 +155,9 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   double path_bias_ = 0.5;
   double path_bias_radius_ = 1.0;
   std::atomic<std::size_t> pruned_nodes_{0};
+  /// The best path's vertices (goal first) for sampleNearBestPath; emptied whenever the
+  /// best goal motion or its cost changes, which is whenever the path can have changed.
+  std::vector<Eigen::Vector2d> best_path_;
 };
 
 }  // namespace pe_rrtstar::ompl_layer
