@@ -5,9 +5,11 @@
 #  - its first waypoint is not the start, or its last is farther than the goal threshold;
 #  - it fails the space's PathGeometric::check() with the obstacles the planner found
 #    (report.json's path_valid);
-#  - a check point of the planner's own motion validation (every segment cut into
-#    ceil(length / plane_radius) equal steps, as TerrainMotionValidator does) is an
-#    obstacle or has tau >= 1 when re-estimated independently with `perrt estimate`.
+#  - a location the planner's own motion validation judged is an obstacle or has tau >= 1
+#    when re-estimated independently with `perrt estimate`: as TerrainMotionValidator
+#    does, every segment is cut into ceil(length / (plane_radius / 2)) equal steps, its end
+#    is judged where it is and every other check point at the nearest node of the
+#    plane_radius lattice.
 # Counts, without failing (issue 6's safety, reported for the record):
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
@@ -57,7 +59,9 @@ pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
 if any(w["tau"] >= 1 for w in r["path"]): print("waypoint-tau>=1"); sys.exit()
-def write(name, steps_of):
+def node(v):  # std::round(v / step) * step: halves away from zero, as C++ rounds
+    return math.copysign(math.floor(abs(v / step) + 0.5), v / step) * step
+def write(name, steps_of, judged=lambda x, y, last: (x, y)):
     # repr() round-trips the doubles: the estimate at a check point is the planner's own.
     with open(sys.argv[3] + "/" + name, "w") as q:
         q.write("x,y\n")
@@ -65,8 +69,9 @@ def write(name, steps_of):
             n = steps_of(math.sqrt((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2))
             for k in range(1, n + 1):
                 t = k / n
-                q.write("%r,%r\n" % (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t))
-write("q_check.csv", lambda length: max(1, math.ceil(length / step)))
+                q.write("%r,%r\n" % judged(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, k == n))
+write("q_check.csv", lambda length: max(1, math.ceil(length / (0.5 * step))),
+      lambda x, y, last: (x, y) if last else (node(x), node(y)))
 write("q_dense.csv", lambda length: max(1, math.ceil(length / 0.05)))
 print("check")
 PY

@@ -71,7 +71,26 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
 }
 
 unsigned int TerrainMotionValidator::stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  return std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(s1, s2) / resolution_)));
+  return std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(s1, s2) / (0.5 * resolution_))));
+}
+
+// Check points are at most resolution/2 apart, so every point of the segment is within
+// resolution/4 of one, and a check point is within resolution/√2 of its lattice node: each
+// segment point lies within (1/4 + 1/√2) ≈ 0.96 resolution of a node whose estimate judged
+// it, inside that node's Surf-Plane disc when the resolution is the plane radius. Nodes
+// come out the same for every motion, so the estimator's cache (keyed by location)
+// computes each once.
+Eigen::Vector2d TerrainMotionValidator::latticeNode(const ompl::base::State* state) const {
+  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  return {std::round(s->values[0] / resolution_) * resolution_, std::round(s->values[1] / resolution_) * resolution_};
+}
+
+// Check point i of `points`: its end (a tree vertex, estimated there already) exactly;
+// the others by their lattice node, the body at every second one (one a resolution apart).
+bool TerrainMotionValidator::validAt(const CheckPoints& points, unsigned int i, double yaw) const {
+  const ompl::base::State* state = points.at(i);
+  if (i == points.steps()) return checker_->isValid(state, yaw);
+  return checker_->isValidAlongMotion(state, yaw, latticeNode(state), i % 2 == 0);
 }
 
 // Two passes with the same check points: first the checks that need no estimate (bounds,
@@ -86,7 +105,7 @@ unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s
   const unsigned int last = quick_bad == 0 ? steps : quick_bad - 1;
   const double yaw = heading(s1, s2);
   for (unsigned int i = 1; i <= last; ++i)
-    if (!checker_->isValid(points.at(i), yaw)) return i;
+    if (!validAt(points, i, yaw)) return i;
   return quick_bad;
 }
 
@@ -99,7 +118,7 @@ bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl
   const CheckPoints points(*si_, s1, s2, steps);
   if (firstQuickFailure(points) != 0) return false;
   const double yaw = heading(s1, s2);
-  return allValidCoarseToFine(steps, [&](unsigned int i) { return checker_->isValid(points.at(i), yaw); });
+  return allValidCoarseToFine(steps, [&](unsigned int i) { return validAt(points, i, yaw); });
 }
 
 unsigned int TerrainMotionValidator::firstQuickFailure(const CheckPoints& points) const {

@@ -34,6 +34,15 @@ Eigen::Vector3d supportNormal(const TerrainEstimate& e) {
   return normalFromRollPitch(RollPitch{e.support.roll, e.support.pitch});
 }
 
+// `e` moved to `p` along its S-Plane: the same plane, its height taken at p.
+TerrainEstimate onSupportAt(TerrainEstimate e, const Eigen::Vector2d& p) {
+  const Eigen::Vector3d n = supportNormal(e);
+  e.support.z -= (n.x() * (p.x() - e.x) + n.y() * (p.y() - e.y)) / n.z();
+  e.x = p.x();
+  e.y = p.y();
+  return e;
+}
+
 // Orientation of the body on the plane: REP-103 roll/pitch at yaw 0, then the heading as a
 // rotation about the plane's normal (so the body's z axis stays the normal).
 Eigen::Matrix3d bodyRotation(const TerrainEstimate& e, double yaw) {
@@ -83,6 +92,14 @@ bool TerrainValidityChecker::isValid(const ompl::base::State* state) const {
 
 bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw) const {
   return checkState(state, &yaw, 1);
+}
+
+bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, double yaw,
+                                                const Eigen::Vector2d& terrain_at, bool check_body) const {
+  if (!passesQuickChecks(state) || !terrain_at.allFinite()) return false;
+  const TerrainEstimate e = estimator_->estimate(terrain_at.x(), terrain_at.y());
+  if (!e.traversable()) return false;
+  return !check_body || !bodyCollides(onSupportAt(e, xy(state)), &yaw, 1);
 }
 
 bool TerrainValidityChecker::passesQuickChecks(const ompl::base::State* state) const {

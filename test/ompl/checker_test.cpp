@@ -13,9 +13,14 @@
 
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <thread>
+#include <utility>
+#include <set>
+#include <mutex>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -109,6 +114,72 @@ TEST_F(TerrainChecker, MotionValidatorStopsAtTheWall) {
   EXPECT_THROW(ompl_layer::TerrainMotionValidator(scene.si, scene.checker, 0.0), InputError);
 }
 
+// The analytic terrain, recording every location it is asked about.
+class RecordingTerrain : public test::AnalyticTerrain {
+ public:
+  TerrainEstimate estimate(double x, double y) const override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      asked_.insert({x, y});
+    }
+    return AnalyticTerrain::estimate(x, y);
+  }
+  std::set<std::pair<double, double>> takeAsked() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(asked_, {});
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::set<std::pair<double, double>> asked_;
+};
+
+// Interior check points are judged at nodes of the resolution's lattice, so a motion next
+// to one already checked asks for no new location but its own end; and every point of a
+// valid motion lies within the resolution (the plane radius) of a location judged for it.
+TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
+  const double resolution = 0.15;
+  const auto terrain = std::make_shared<RecordingTerrain>();
+  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution};
+  const auto mv = scene.si->getMotionValidator();
+  const auto a = scene.state(1.0, 1.0), b = scene.state(4.0, 2.0);
+  ASSERT_TRUE(mv->checkMotion(a.get(), b.get()));
+  const auto first = terrain->takeAsked();
+  const auto a2 = scene.state(1.01, 1.02), b2 = scene.state(4.02, 1.99);
+  ASSERT_TRUE(mv->checkMotion(a2.get(), b2.get()));
+  const auto second = terrain->takeAsked();
+  std::vector<std::pair<double, double>> fresh;
+  for (const auto& q : second)
+    if (first.count(q) == 0) fresh.push_back(q);
+  for (const auto& [x, y] : second) {
+    if (std::make_pair(x, y) == std::make_pair(4.02, 1.99)) continue;  // its end is judged where it is
+    EXPECT_NEAR(x / resolution, std::round(x / resolution), 1e-9) << x << ", " << y;
+    EXPECT_NEAR(y / resolution, std::round(y / resolution), 1e-9) << x << ", " << y;
+  }
+  std::cout << "a motion beside one checked before: " << fresh.size() << " of its " << second.size()
+            << " locations new\n";
+  EXPECT_GE(second.size(), 20u);
+  EXPECT_LE(fresh.size(), 3u);
+  EXPECT_EQ(std::count(fresh.begin(), fresh.end(), std::make_pair(4.02, 1.99)), 1);
+
+  ompl::RNG rng(3);
+  for (int k = 0; k < 50; ++k) {
+    const auto s1 = scene.state(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+    const auto s2 = scene.state(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+    ASSERT_TRUE(mv->checkMotion(s1.get(), s2.get())) << "segment " << k;
+    const auto asked = terrain->takeAsked();
+    const Eigen::Vector2d p1(s1[0], s1[1]), p2(s2[0], s2[1]);
+    double worst = 0.0;
+    for (int i = 0; i <= 2000; ++i) {
+      const Eigen::Vector2d p = p1 + (p2 - p1) * (i / 2000.0);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& [x, y] : asked) nearest = std::min(nearest, (p - Eigen::Vector2d(x, y)).norm());
+      if (i > 0) worst = std::max(worst, nearest);  // s1 is the tree's, judged before
+    }
+    EXPECT_LT(worst, resolution) << "segment " << k;
+  }
+}
+
 // The verdict-only check (coarse to fine) and the one that reports the last valid state
 // (in order) ask the same points, so they agree on every segment; near-misses of the wall
 // and of a known obstacle's inflation included.
@@ -165,6 +236,20 @@ class BodyChecker : public ::testing::Test {
   ompl::base::SpaceInformationPtr si;
   std::shared_ptr<TerrainValidityChecker> checker;
 };
+
+// Along a motion the box is posed at the check points themselves: a motion passing the
+// trunk closer than the box's half-width is invalid, one passing clear of it valid, with
+// both ends far from the trunk and the terrain clean (only the body check can object).
+TEST_F(BodyChecker, AMotionPastTheTrunkIsCheckedWithTheBodyAtItsCheckPoints) {
+  const ompl_layer::TerrainMotionValidator mv(si, checker, 0.15);
+  for (const double y : {2.1, 2.15, 1.85}) {
+    const auto a = state(1.0, y), b = state(3.0, y + 0.02);
+    ASSERT_TRUE(checker->isValid(a.get()) && checker->isValid(b.get()));
+    EXPECT_FALSE(mv.checkMotion(a.get(), b.get())) << "past the trunk at y = " << y;
+  }
+  const auto a = state(1.0, 2.5), b = state(3.0, 2.52);
+  EXPECT_TRUE(mv.checkMotion(a.get(), b.get()));
+}
 
 TEST_F(BodyChecker, RigidPointsInsideTheBodyMakeTheStateInvalid) {
   EXPECT_TRUE(checker->isValid(state(0.8, 0.8).get()));

@@ -6,16 +6,23 @@
 
 #include <ompl/base/MotionValidator.h>
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <utility>
 
 namespace pe_rrtstar::ompl_layer {
 
 /// MotionValidator for the 2D (x, y) space: checks the straight segment s1→s2 at points at
-/// most `resolution` metres apart (tie it to the Surf-Plane radius: consecutive checks then
-/// cover the segment with overlapping planes), s2 included, s1 assumed valid as OMPL's
-/// contract says. Interior points and s2 are checked with the body heading along the motion
-/// (TerrainValidityChecker::isValid(state, yaw)); the estimate-free checks
+/// most `resolution`/2 metres apart, s2 included, s1 assumed valid as OMPL's contract says.
+/// s2 is checked exactly (TerrainValidityChecker::isValid(state, yaw), the body heading
+/// along the motion). An interior point's terrain is judged by the estimate at the nearest
+/// node of a square lattice of side `resolution`, and at every second point the body is
+/// posed at the point itself, on that estimate's S-Plane extended to it
+/// (TerrainValidityChecker::isValidAlongMotion).
+/// Tie the resolution to the Surf-Plane radius: every point of the segment then lies inside
+/// the plane disc of a node that judged it, and motions through the same ground share the
+/// nodes' cached estimates instead of each estimating new points. The estimate-free checks
 /// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run over the whole segment
 /// first, so a segment through a known obstacle's inflation costs no estimate. Thread-safe;
 /// it does not update OMPL's valid/invalid motion counters (they are unsynchronised).
@@ -33,9 +40,12 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   double resolution() const { return resolution_; }
 
  private:
-  /// Number of check points of s1→s2: ceil(length / resolution), at least 1.
+  /// Number of check points of s1→s2: ceil(length / (resolution / 2)), at least 1.
   unsigned int stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /// The node of the square lattice of side `resolution` (input frame) nearest to state.
+  Eigen::Vector2d latticeNode(const ompl::base::State* state) const;
   class CheckPoints;
+  bool validAt(const CheckPoints& points, unsigned int i, double yaw) const;
   /// Index of the first check point failing the estimate-free checks, or 0 if none.
   unsigned int firstQuickFailure(const CheckPoints& points) const;
   /// Index of the first invalid check point in 1..n (n = number of steps), or 0 if none.

@@ -33,7 +33,7 @@ struct TerrainProblemInputs {
   Eigen::Vector2d lower = Eigen::Vector2d::Zero();  ///< Planning box, lower corner.
   Eigen::Vector2d upper = Eigen::Vector2d::Zero();  ///< Planning box, upper corner.
   RobotBodyOptions body;
-  double motion_resolution = 0.15;  ///< Edge check step (the Surf-Plane radius in perrt).
+  double motion_resolution = 0.15;  ///< TerrainMotionValidator's resolution, m (the Surf-Plane radius in perrt).
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double threshold = 0.3;  ///< Goal radius: a state this close to `goal` solves.

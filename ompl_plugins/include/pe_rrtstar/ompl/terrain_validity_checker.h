@@ -74,6 +74,13 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   bool isValid(const ompl::base::State* state) const override;
   /// Validity with the body at heading `yaw` (rad, about the S-Plane normal).
   bool isValid(const ompl::base::State* state, double yaw) const;
+  /// Validity of a point inside a motion (TerrainMotionValidator): the terrain is judged by
+  /// the estimate at `terrain_at` (a lattice node whose Surf-Plane disc holds the state,
+  /// input frame, metres), and, if `check_body`, the body at heading `yaw` is posed at the
+  /// state on that estimate's S-Plane. Motions through the same ground then share their
+  /// estimates, which the estimator caches by location.
+  bool isValidAlongMotion(const ompl::base::State* state, double yaw, const Eigen::Vector2d& terrain_at,
+                          bool check_body) const;
   double clearance(const ompl::base::State* state) const override;
 
   /// The checks that need no estimate: bounds, finite coordinates, inflation. False means
