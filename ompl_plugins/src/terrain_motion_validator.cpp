@@ -75,11 +75,11 @@ unsigned int TerrainMotionValidator::stepsOf(const ompl::base::State* s1, const 
 }
 
 // Check points are at most resolution/2 apart, so every point of the segment is within
-// resolution/4 of one, and a check point is within resolution/√2 of its lattice node: each
-// segment point lies within (1/4 + 1/√2) ≈ 0.96 resolution of a node whose estimate judged
-// it, inside that node's Surf-Plane disc when the resolution is the plane radius. Nodes
-// come out the same for every motion, so the estimator's cache (keyed by location)
-// computes each once.
+// resolution/4 of one or of s1, and a check point is within resolution/√2 of its lattice
+// node: each segment point lies within (1/4 + 1/√2) ≈ 0.96 resolution of s1, s2 or a node
+// whose estimate judged it, inside that estimate's Surf-Plane disc when the resolution is
+// the plane radius. Nodes come out the same for every motion, so the estimator's cache
+// (keyed by location) computes each once.
 Eigen::Vector2d TerrainMotionValidator::latticeNode(const ompl::base::State* state) const {
   const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
   return {std::round(s->values[0] / resolution_) * resolution_, std::round(s->values[1] / resolution_) * resolution_};

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <string>
 #include <thread>
 #include <utility>
 #include <set>
@@ -135,48 +136,57 @@ class RecordingTerrain : public test::AnalyticTerrain {
 };
 
 // Interior check points are judged at nodes of the resolution's lattice, so a motion next
-// to one already checked asks for no new location but its own end; and every point of a
-// valid motion lies within the resolution (the plane radius) of a location judged for it.
+// to one already checked asks for no new location but its own end and a node or two; and
+// every point of a valid motion lies within (1/4 + 1/√2) resolution of a location judged
+// for it or of its start (a tree vertex). Near the origin and in a UTM-sized frame.
 TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
   const double resolution = 0.15;
-  const auto terrain = std::make_shared<RecordingTerrain>();
-  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution};
-  const auto mv = scene.si->getMotionValidator();
-  const auto a = scene.state(1.0, 1.0), b = scene.state(4.0, 2.0);
-  ASSERT_TRUE(mv->checkMotion(a.get(), b.get()));
-  const auto first = terrain->takeAsked();
-  const auto a2 = scene.state(1.01, 1.02), b2 = scene.state(4.02, 1.99);
-  ASSERT_TRUE(mv->checkMotion(a2.get(), b2.get()));
-  const auto second = terrain->takeAsked();
-  std::vector<std::pair<double, double>> fresh;
-  for (const auto& q : second)
-    if (first.count(q) == 0) fresh.push_back(q);
-  for (const auto& [x, y] : second) {
-    if (std::make_pair(x, y) == std::make_pair(4.02, 1.99)) continue;  // its end is judged where it is
-    EXPECT_NEAR(x / resolution, std::round(x / resolution), 1e-9) << x << ", " << y;
-    EXPECT_NEAR(y / resolution, std::round(y / resolution), 1e-9) << x << ", " << y;
-  }
-  std::cout << "a motion beside one checked before: " << fresh.size() << " of its " << second.size()
-            << " locations new\n";
-  EXPECT_GE(second.size(), 20u);
-  EXPECT_LE(fresh.size(), 3u);
-  EXPECT_EQ(std::count(fresh.begin(), fresh.end(), std::make_pair(4.02, 1.99)), 1);
-
-  ompl::RNG rng(3);
-  for (int k = 0; k < 50; ++k) {
-    const auto s1 = scene.state(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
-    const auto s2 = scene.state(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
-    ASSERT_TRUE(mv->checkMotion(s1.get(), s2.get())) << "segment " << k;
-    const auto asked = terrain->takeAsked();
-    const Eigen::Vector2d p1(s1[0], s1[1]), p2(s2[0], s2[1]);
-    double worst = 0.0;
-    for (int i = 0; i <= 2000; ++i) {
-      const Eigen::Vector2d p = p1 + (p2 - p1) * (i / 2000.0);
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& [x, y] : asked) nearest = std::min(nearest, (p - Eigen::Vector2d(x, y)).norm());
-      if (i > 0) worst = std::max(worst, nearest);  // s1 is the tree's, judged before
+  for (const Eigen::Vector2d& origin : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(512000.3, 5403000.7)}) {
+    SCOPED_TRACE("origin " + std::to_string(origin.x()) + ", " + std::to_string(origin.y()));
+    const auto terrain = std::make_shared<RecordingTerrain>();
+    terrain->lo += origin;
+    terrain->hi += origin;
+    const test::Scene scene{terrain, origin + Eigen::Vector2d(1.0, 1.0), origin + Eigen::Vector2d(9.0, 1.0), 0.3,
+                            resolution};
+    const auto at = [&](double x, double y) { return scene.state(origin.x() + x, origin.y() + y); };
+    const auto mv = scene.si->getMotionValidator();
+    ASSERT_TRUE(mv->checkMotion(at(1.0, 1.0).get(), at(4.0, 2.0).get()));
+    const auto first = terrain->takeAsked();
+    const auto end = at(4.02, 1.99);
+    ASSERT_TRUE(mv->checkMotion(at(1.01, 1.02).get(), end.get()));
+    const auto second = terrain->takeAsked();
+    const std::pair<double, double> end_xy{end[0], end[1]};
+    std::vector<std::pair<double, double>> fresh;
+    for (const auto& q : second)
+      if (first.count(q) == 0) fresh.push_back(q);
+    for (const auto& [x, y] : second) {
+      if (std::make_pair(x, y) == end_xy) continue;  // its end is judged where it is
+      EXPECT_NEAR(x / resolution, std::round(x / resolution), 1e-6) << x << ", " << y;
+      EXPECT_NEAR(y / resolution, std::round(y / resolution), 1e-6) << x << ", " << y;
     }
-    EXPECT_LT(worst, resolution) << "segment " << k;
+    std::cout << "a motion beside one checked before: " << fresh.size() << " of its " << second.size()
+              << " locations new\n";
+    EXPECT_GE(second.size(), 20u);
+    EXPECT_LE(fresh.size(), 3u);
+    EXPECT_EQ(std::count(fresh.begin(), fresh.end(), end_xy), 1);
+
+    ompl::RNG rng(3);
+    for (int k = 0; k < 50; ++k) {
+      const auto s1 = at(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+      const auto s2 = at(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+      ASSERT_TRUE(mv->checkMotion(s1.get(), s2.get())) << "segment " << k;
+      auto asked = terrain->takeAsked();
+      asked.insert({s1[0], s1[1]});  // a tree vertex, judged where it is when it joined the tree
+      const Eigen::Vector2d p1(s1[0], s1[1]), p2(s2[0], s2[1]);
+      double worst = 0.0;
+      for (int i = 0; i <= 2000; ++i) {
+        const Eigen::Vector2d p = p1 + (p2 - p1) * (i / 2000.0);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& [x, y] : asked) nearest = std::min(nearest, (p - Eigen::Vector2d(x, y)).norm());
+        worst = std::max(worst, nearest);
+      }
+      EXPECT_LT(worst, 0.96 * resolution) << "segment " << k;  // the bound: (1/4 + 1/√2) resolution
+    }
   }
 }
 

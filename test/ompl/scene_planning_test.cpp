@@ -44,8 +44,9 @@ constexpr double kSize = 20.0;
 // result: 500 iterations take well under 1 s on these 20 m scenes at 4 cm (bench_planner
 // measures the time on the 30 m hillside: about 370 iterations a second without the path
 // bias, twice as many with it). The 60 s bound only stops a runaway. 300 iterations left
-// garden seed 2 without an exact path in this suite's RNG sequence once the sixth session's
-// estimator changed it (`perrt plan` on that scene at 0.5 s: 8 of 8 seeds exact).
+// garden seed 2 without an exact path in the RNG sequence the suite then used, once the
+// sixth session's estimator changed it (`perrt plan` on that scene at 0.5 s: 8 of 8 seeds
+// exact).
 constexpr unsigned kIterations = 500;
 constexpr std::uint64_t kPlannerSeedBase = 7;
 constexpr double kRunawaySeconds = 60.0;

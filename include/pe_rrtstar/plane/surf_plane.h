@@ -48,9 +48,9 @@ struct SurfPlaneOptions {
   /// the fit's disc but inside the wider one would otherwise read as a steep change of
   /// density.
   double rigid_height = 0.3;
-  /// Whether fits measure density_gradient (false: it stays zero). It costs about a
-  /// quarter of a fit and only the tilt trend reads it, so SPlaneEstimator sets this from
-  /// its mode and tilt_trend, whatever it is given.
+  /// Whether fits measure density_gradient (false: it stays zero). It costs about a sixth
+  /// of a fit (docs/benchmarks.md) and only the tilt trend reads it, so SPlaneEstimator
+  /// sets this from its mode and tilt_trend, whatever it is given.
   bool measure_density_gradient = true;
   /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
   /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
@@ -98,7 +98,8 @@ struct SurfPlane {
   /// side. Cells empty by chance count as holes, which lowers it where points are sparse
   /// (11% on the unit test's layer). 0 on a uniform density. SurfPlaneFitter::fit
   /// measures it over the tilt's disc (tiltRadius()), with this plane's overhead rule and
-  /// without rigid columns (rigid_height), and scales it to this disc's K.
+  /// without rigid columns (rigid_height), and scales it to this disc's K. Zero when the
+  /// options say not to measure it (measure_density_gradient).
   Eigen::Vector2d density_gradient = Eigen::Vector2d::Zero();
 
   bool valid() const { return status == SurfPlaneStatus::kOk; }

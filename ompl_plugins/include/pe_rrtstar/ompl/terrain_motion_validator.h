@@ -19,10 +19,10 @@ namespace pe_rrtstar::ompl_layer {
 /// along the motion). An interior point's terrain is judged by the estimate at the nearest
 /// node of a square lattice of side `resolution`, and at every second point the body is
 /// posed at the point itself, on that estimate's S-Plane extended to it
-/// (TerrainValidityChecker::isValidAlongMotion).
-/// Tie the resolution to the Surf-Plane radius: every point of the segment then lies inside
-/// the plane disc of a node that judged it, and motions through the same ground share the
-/// nodes' cached estimates instead of each estimating new points. The estimate-free checks
+/// (TerrainValidityChecker::isValidAlongMotion). Tie the resolution to the Surf-Plane
+/// radius: every point of the segment then lies inside the plane disc of s1, s2 or a node
+/// that judged it, and motions through the same ground share the nodes' cached estimates
+/// instead of each estimating new points. The estimate-free checks
 /// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run over the whole segment
 /// first, so a segment through a known obstacle's inflation costs no estimate. Thread-safe;
 /// it does not update OMPL's valid/invalid motion counters (they are unsynchronised).
