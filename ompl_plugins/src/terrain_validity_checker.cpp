@@ -36,8 +36,7 @@ Eigen::Vector3d supportNormal(const TerrainEstimate& e) {
 
 // `e` moved to `p` along its S-Plane: the same plane, its height taken at p.
 TerrainEstimate onSupportAt(TerrainEstimate e, const Eigen::Vector2d& p) {
-  const Eigen::Vector3d n = supportNormal(e);
-  e.support.z -= (n.x() * (p.x() - e.x) + n.y() * (p.y() - e.y)) / n.z();
+  e.support.z += gradientFromNormal(supportNormal(e)).dot(p - Eigen::Vector2d(e.x, e.y));
   e.x = p.x();
   e.y = p.y();
   return e;
