@@ -90,7 +90,8 @@ Eigen::Vector2d TerrainMotionValidator::latticeNode(const ompl::base::State* sta
 bool TerrainMotionValidator::validAt(const CheckPoints& points, unsigned int i, double yaw) const {
   const ompl::base::State* state = points.at(i);
   if (i == points.steps()) return checker_->isValid(state, yaw);
-  return checker_->isValidAlongMotion(state, yaw, latticeNode(state), i % 2 == 0);
+  // A check point is within resolution/√2 of its node (half a side in x and in y).
+  return checker_->isValidAlongMotion(state, yaw, latticeNode(state), i % 2 == 0, resolution_ * std::sqrt(0.5));
 }
 
 // Two passes with the same check points: first the checks that need no estimate (bounds,

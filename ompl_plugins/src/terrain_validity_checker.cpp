@@ -79,6 +79,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   const double pi = 3.14159265358979323846;
   for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(pi * i / body_.yaw_samples);
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
+  if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
 }
 
 bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
@@ -94,11 +95,12 @@ bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw)
 }
 
 bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, double yaw,
-                                                const Eigen::Vector2d& terrain_at, bool check_body) const {
+                                                const Eigen::Vector2d& terrain_at, bool check_body,
+                                                double reach) const {
   if (!passesQuickChecks(state) || !terrain_at.allFinite()) return false;
   const TerrainEstimate e = estimator_->estimate(terrain_at.x(), terrain_at.y());
   if (!e.traversable()) return false;
-  return !check_body || !bodyCollides(onSupportAt(e, xy(state)), &yaw, 1);
+  return !check_body || !bodyCollidesOnNodePlane(e, xy(state), yaw, reach);
 }
 
 bool TerrainValidityChecker::passesQuickChecks(const ompl::base::State* state) const {
@@ -121,18 +123,19 @@ double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
   return std::isfinite(d) ? d : kNoObstacleClearance;
 }
 
+double TerrainValidityChecker::footprintRadius(const Eigen::Vector3d& n) const {
+  // The box's circumscribed circle, plus how far its top leans out on a slope.
+  return 0.5 * std::hypot(body_.length, body_.width + 2.0 * body_.padding) +
+         body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
+}
+
 // Filters the map's points in place (no copy of the candidates) and skips every grid cell
 // whose points cannot stand h_crit above the S-Plane (bounded by the cell's box and highest
-// point): the planner pays this query at every edge check point, and on open ground or in
+// point): the planner pays this query at every vertex it checks, and on open ground or in
 // low vegetation it then touches almost no point.
-std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
-  std::vector<Eigen::Vector3d> rigid;
-  if (!body_.enabled || !map_ || map_->empty()) return rigid;
+template <class F>
+void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const {
   const Eigen::Vector3d n = supportNormal(e);
-  // The box's circumscribed circle, plus how far its top leans out on a slope.
-  const double footprint =
-      0.5 * std::hypot(body_.length, body_.width + 2.0 * body_.padding) +
-      body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
   const Eigen::Vector3d centre(e.x, e.y, e.support.z);
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
@@ -146,12 +149,55 @@ std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEs
   };
   // The same local-frame query as PointCloudMap::cylinderQuery.
   map_->local().forEachInRadiusIf(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
-                                  static_cast<float>(footprint), may_hold_rigid, [&](const Eigen::Vector3f& local) {
+                                  static_cast<float>(radius), may_hold_rigid, [&](const Eigen::Vector3f& local) {
                                     const Eigen::Vector3d p = map_->toInput(local);
                                     const double h = n.dot(p - centre);  // height above the S-Plane
-                                    if (h > body_.h_crit && h < top) rigid.push_back(p);
+                                    if (h > body_.h_crit && h < top) f(local, p);
                                   });
+}
+
+std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
+  std::vector<Eigen::Vector3d> rigid;
+  if (!body_.enabled || !map_ || map_->empty()) return rigid;
+  forEachRigidPoint(e, footprintRadius(supportNormal(e)),
+                    [&](const Eigen::Vector3f&, const Eigen::Vector3d& p) { rigid.push_back(p); });
   return rigid;
+}
+
+// A point within the footprint of a state within `reach` of the node is within footprint +
+// reach of the node; the millimetre covers the float rounding of the map-local frame.
+TerrainValidityChecker::LocalPoints TerrainValidityChecker::rigidPointsNear(const TerrainEstimate& node,
+                                                                            double reach) const {
+  const ExactKey<6> key =
+      ExactKey<6>::of({node.x, node.y, node.support.z, node.support.roll, node.support.pitch, reach});
+  LocalPoints near;
+  if (rigid_cache_->find(key, near)) return near;
+  std::vector<Eigen::Vector3f> found;
+  forEachRigidPoint(node, footprintRadius(supportNormal(node)) + reach + 1e-3,
+                    [&](const Eigen::Vector3f& local, const Eigen::Vector3d&) { found.push_back(local); });
+  if (!found.empty()) near = std::make_shared<const std::vector<Eigen::Vector3f>>(std::move(found));
+  rigid_cache_->insert(key, near);
+  return near;
+}
+
+bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at,
+                                                     double yaw, double reach) const {
+  const TerrainEstimate posed = onSupportAt(node, at);
+  if (!rigid_cache_ || !std::isfinite(reach) || !((at - Eigen::Vector2d(node.x, node.y)).norm() <= reach))
+    return bodyCollides(posed, &yaw, 1);
+  if (!body_.enabled || !map_ || map_->empty()) return false;
+  const LocalPoints near = rigidPointsNear(node, reach);
+  if (!near) return false;  // the common case
+  // The uncached query's own disc test, in the same float map-local coordinates.
+  const Eigen::Vector3d& origin = map_->origin();
+  const float x = static_cast<float>(at.x() - origin.x()), y = static_cast<float>(at.y() - origin.y());
+  const float r = static_cast<float>(footprintRadius(supportNormal(node)));
+  std::vector<Eigen::Vector3d> rigid;
+  for (const Eigen::Vector3f& local : *near) {
+    const float dx = local.x() - x, dy = local.y() - y;
+    if (dx * dx + dy * dy <= r * r) rigid.push_back(map_->toInput(local));
+  }
+  return collidesWith(posed, rigid, &yaw, 1);
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {
@@ -159,7 +205,11 @@ bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::v
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const {
-  const std::vector<Eigen::Vector3d> rigid = rigidPoints(e);
+  return collidesWith(e, rigidPoints(e), yaws, count);
+}
+
+bool TerrainValidityChecker::collidesWith(const TerrainEstimate& e, const std::vector<Eigen::Vector3d>& rigid,
+                                          const double* yaws, std::size_t count) const {
   if (rigid.empty()) return false;  // the common case: no FCL object is built
   const fcl::Boxd box(body_.length, body_.width + 2.0 * body_.padding, body_.height);
   const Eigen::Vector3d n = supportNormal(e);

@@ -4,5 +4,4 @@ target_sources(pe_rrtstar_core PRIVATE
   estimator_parameters.cpp
   proprioception.cpp
   external_perception.cpp
-  estimate_cache.cpp
   splane_estimator.cpp)

@@ -101,11 +101,12 @@ void SPlaneEstimator::updateTrajectory(const std::vector<Pose>& poses) {
 }
 
 TerrainEstimate SPlaneEstimator::estimate(double x, double y) const {
-  if (cache_) {
-    if (auto hit = cache_->find(x, y)) return *hit;
-  }
-  TerrainEstimate e = compute(x, y);
-  if (cache_) cache_->insert(e);
+  if (!cache_) return compute(x, y);
+  const ExactKey<2> key = EstimateCache::keyOf(x, y);
+  TerrainEstimate e;
+  if (cache_->find(key, e)) return e;
+  e = compute(x, y);
+  cache_->insert(key, e);
   return e;
 }
 

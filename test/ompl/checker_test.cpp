@@ -14,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -293,33 +294,85 @@ TEST_F(BodyChecker, PaddingWidensTheBoxAcrossTheHeading) {
   EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), padded, map), InputError);
 }
 
+// A 4 m × 4 m map of the plane z = gx·x + gy·y (points `spacing` apart) with vertical
+// cylinders of points on it (trunks, rocks: {x, y, radius, height}), its analytic terrain
+// and the space over it.
+struct SlopeScene {
+  std::shared_ptr<PointCloudMap> map;
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  ompl::base::SpaceInformationPtr si;
+};
+SlopeScene slopeScene(double gx, double gy, double spacing, const std::vector<std::array<double, 4>>& cylinders) {
+  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, spacing, 0.0, gx, gy);
+  for (const auto& [x, y, radius, height] : cylinders) {
+    const double ground = gx * x + gy * y;
+    const auto c = test::trunk(x, y, radius, ground, ground + height, 0.02);
+    pts.insert(pts.end(), c.begin(), c.end());
+  }
+  SlopeScene scene;
+  scene.map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+  scene.terrain->lo = {0.0, 0.0};
+  scene.terrain->hi = {4.0, 4.0};
+  scene.terrain->gx = gx;
+  scene.terrain->gy = gy;
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 4.0);
+  scene.si = std::make_shared<ompl::base::SpaceInformation>(space);
+  return scene;
+}
+
 // On a 25° slope the box leans downhill, and its uphill face rises away from a trunk uphill:
 // a bare box 0.18 m beside the trunk's surface misses every trunk point above h_crit (the
 // face is there only 0.13 m above the ground) but hits the trunk's base, which the rigid
 // points above stand for.
 TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
-  const double gx = std::tan(25.0 * 3.14159265358979323846 / 180.0);
-  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, 0.05, 0.0, gx, 0.0);
-  const auto trunk = test::trunk(2.0, 2.0, 0.05, 2.0 * gx, 2.0 * gx + 1.0, 0.02);
-  pts.insert(pts.end(), trunk.begin(), trunk.end());
-  const auto map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
-  auto terrain = std::make_shared<test::AnalyticTerrain>();
-  terrain->lo = {0.0, 0.0};
-  terrain->hi = {4.0, 4.0};
-  terrain->gx = gx;
-  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-  space->setBounds(0.0, 4.0);
-  const auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  const SlopeScene scene = slopeScene(std::tan(25.0 * 3.14159265358979323846 / 180.0), 0.0, 0.05, {{2.0, 2.0, 0.05, 1.0}});
   ompl_layer::RobotBodyOptions body;
   body.padding = 0.0;
-  const TerrainValidityChecker checker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
-  ompl::base::ScopedState<> s(space);
+  const TerrainValidityChecker checker(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), body, scene.map);
+  ompl::base::ScopedState<> s(scene.si->getStateSpace());
   const double side_on = 1.5707963267948966;  // the box's width along the slope
   s[1] = 2.0;
   s[0] = 2.0 - 0.05 - 0.18;  // uphill face's foot at 0.2·cos 25° = 0.181 m: touches the base
   EXPECT_FALSE(checker.isValid(s.get(), side_on));
   s[0] = 2.0 - 0.05 - 0.2;  // beyond the foot
   EXPECT_TRUE(checker.isValid(s.get(), side_on));
+}
+
+// The rigid-point cache behind isValidAlongMotion changes no verdict. Around a trunk and a
+// low rock on ground tilted in x and y, a checker with the cache and one without answer
+// the same for states within `reach` of their lattice node (each asked twice: the cache
+// filled, then hit) and beyond it (not cached). The slope is gentle: on a steep one the
+// footprint's allowance for the box's lean covers for a fetch radius without `reach`
+// (which fails this test here: 40 disagreements).
+TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
+  const SlopeScene scene = slopeScene(0.05, -0.03, 0.02, {{2.0, 2.0, 0.08, 1.5}, {2.6, 1.5, 0.2, 0.35}});
+  ompl_layer::RobotBodyOptions uncached_body;
+  uncached_body.rigid_cache_capacity = 0;
+  const TerrainValidityChecker cached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), {}, scene.map);
+  const TerrainValidityChecker uncached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), uncached_body,
+                                        scene.map);
+  const double r = 0.15, reach = r * std::sqrt(0.5);
+  ompl::RNG rng(11);
+  ompl::base::ScopedState<> s(scene.si->getStateSpace());
+  int valid = 0, invalid = 0, disagreements = 0;
+  for (int i = 0; i < 4000; ++i) {
+    // States where the box's ends and corners reach the obstacle, nodes up to `reach` away
+    // (every tenth beyond it): a node's footprint alone would miss some of their points.
+    const Eigen::Vector2d obstacle = i % 2 == 0 ? Eigen::Vector2d(2.0, 2.0) : Eigen::Vector2d(2.6, 1.5);
+    const double angle = rng.uniformReal(-3.14159, 3.14159), distance = rng.uniformReal(0.3, 0.7);
+    s[0] = obstacle.x() + distance * std::cos(angle);
+    s[1] = obstacle.y() + distance * std::sin(angle);
+    const double spread = i % 10 == 0 ? 2.0 * r : 0.5 * r;
+    const Eigen::Vector2d node(s[0] + rng.uniformReal(-spread, spread), s[1] + rng.uniformReal(-spread, spread));
+    const double yaw = rng.uniformReal(-3.14159, 3.14159);
+    const bool expected = uncached.isValidAlongMotion(s.get(), yaw, node, true, reach);
+    for (int ask = 0; ask < 2; ++ask) disagreements += cached.isValidAlongMotion(s.get(), yaw, node, true, reach) != expected;
+    (expected ? valid : invalid) += 1;
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(valid, 500);
+  EXPECT_GT(invalid, 300);  // the body does meet the trunk and the rock
 }
 
 TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
@@ -359,14 +412,17 @@ TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {
       s[0] = q.x();
       s[1] = q.y();
       out.push_back(checker->isValid(s.get()) ? 1 : 0);
+      // Through the rigid-point cache, which both threads fill and read.
+      const Eigen::Vector2d node(std::round(q.x() / 0.15) * 0.15, std::round(q.y() / 0.15) * 0.15);
+      out.push_back(checker->isValidAlongMotion(s.get(), q.x(), node, true, 0.15 * std::sqrt(0.5)) ? 1 : 0);
     }
   };
   std::vector<char> serial, a, b;
-  run(serial);
-  std::thread ta([&] { run(a); });
+  std::thread ta([&] { run(a); });  // on a cold cache
   std::thread tb([&] { run(b); });
   ta.join();
   tb.join();
+  run(serial);
   EXPECT_EQ(a, serial);
   EXPECT_EQ(b, serial);
   EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 0);

@@ -2,6 +2,7 @@
 /// \file
 /// State validity on estimated terrain: surface, obstacle, τ, inflation and the robot body.
 
+#include "pe_rrtstar/common/sharded_cache.h"
 #include "pe_rrtstar/estimation/terrain_estimate.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
@@ -34,6 +35,10 @@ struct RobotBodyOptions {
   double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
+  /// Lattice nodes whose nearby rigid points TerrainValidityChecker::isValidAlongMotion
+  /// keeps (an empty set, the common case, costs one entry of about 0.1 KiB); 0 disables
+  /// that cache. Verdicts do not depend on it.
+  std::size_t rigid_cache_capacity = 1u << 17;
 
   /// \throws InputError naming the first invalid field and value.
   void validate() const;
@@ -57,8 +62,8 @@ struct RobotBodyOptions {
 ///
 /// clearance(state) is the 2D distance in metres from the state to the nearest known
 /// obstacle centre (nothing subtracted: not the inflation radius, not the body), or
-/// kNoObstacleClearance when no obstacle is known. Thread-safe: no mutable state; the
-/// estimator, map and ObstacleSet are thread-safe.
+/// kNoObstacleClearance when no obstacle is known. Thread-safe: its only mutable state is
+/// the locked rigid-point cache; the estimator, map and ObstacleSet are thread-safe.
 class TerrainValidityChecker : public ompl::base::StateValidityChecker {
  public:
   /// Clearance reported when no obstacle is known, metres.
@@ -78,9 +83,15 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// the estimate at `terrain_at` (a lattice node whose Surf-Plane disc holds the state,
   /// input frame, metres), and, if `check_body`, the body at heading `yaw` is posed at the
   /// state on that estimate's S-Plane. Motions through the same ground then share their
-  /// estimates, which the estimator caches by location.
+  /// estimates, which the estimator caches by location. `reach` (metres) is the caller's
+  /// bound on the distance from `terrain_at` to the states it asks about with it: the rigid
+  /// points within the body's footprint plus `reach` of the node, heights taken above its
+  /// S-Plane (the same from any point of that plane), are fetched once and cached, and each
+  /// state's body check takes those within the footprint of the state. That is the set the
+  /// uncached query finds, up to the rounding of a height at h_crit. A state farther than
+  /// `reach` from `terrain_at` is checked without the cache.
   bool isValidAlongMotion(const ompl::base::State* state, double yaw, const Eigen::Vector2d& terrain_at,
-                          bool check_body) const;
+                          bool check_body, double reach) const;
   double clearance(const ompl::base::State* state) const override;
 
   /// The checks that need no estimate: bounds, finite coordinates, inflation. False means
@@ -98,15 +109,34 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   const RobotBodyOptions& body() const { return body_; }
 
  private:
+  /// Rigid points near a lattice node, map-local (null: none).
+  using LocalPoints = std::shared_ptr<const std::vector<Eigen::Vector3f>>;
+  using RigidCache = ShardedCache<ExactKey<6>, LocalPoints>;
+
   bool checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const;
   bool bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const;
+  /// Whether the body at `at`, heading `yaw`, on the S-Plane of `node` hits a rigid point,
+  /// through the cache when `at` is within `reach` of the node.
+  bool bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at, double yaw,
+                               double reach) const;
+  /// Whether the body posed on e's S-Plane at one of `yaws` hits one of `rigid` (input frame).
+  bool collidesWith(const TerrainEstimate& e, const std::vector<Eigen::Vector3d>& rigid, const double* yaws,
+                    std::size_t count) const;
+  /// Radius of the body's footprint circle on a plane of normal n, metres.
+  double footprintRadius(const Eigen::Vector3d& n) const;
+  /// Calls f(local, input) for every map point within 2D `radius` of e's centre standing
+  /// between h_crit and the body's top above e's S-Plane.
+  template <class F>
+  void forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
+  LocalPoints rigidPointsNear(const TerrainEstimate& node, double reach) const;
 
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
   RobotBodyOptions body_;
   std::shared_ptr<const PointCloudMap> map_;
   std::vector<double> all_yaws_;
+  std::unique_ptr<RigidCache> rigid_cache_;  ///< Null when body_.rigid_cache_capacity is 0.
 };
 
 }  // namespace pe_rrtstar::ompl_layer
