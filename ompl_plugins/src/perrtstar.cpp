@@ -60,6 +60,7 @@ PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<
   setSampleRejection(false);
   setInformedSampling(true);
   setAdmissibleCostToCome(true);
+  ompl::geometric::InformedRRTstar::setGoalBias(kDefaultGoalBias);
   // Parameters this solve() does not honour.
   params_.remove("delay_collision_checking");
   params_.remove("prune_threshold");

@@ -119,7 +119,19 @@ bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl
   const CheckPoints points(*si_, s1, s2, steps);
   if (firstQuickFailure(points) != 0) return false;
   const double yaw = heading(s1, s2);
-  return allValidCoarseToFine(steps, [&](unsigned int i) { return validAt(points, i, yaw); });
+  return allValidCoarseToFine(steps,
+                              [&](unsigned int i) { return impliedByNeighbour(points, i) || validAt(points, i, yaw); });
+}
+
+// An odd interior check point is judged by its node's terrain alone (no body). If an
+// adjacent interior point with a body check has the same node, that point judges the same
+// estimate, so once the quick checks have passed (they run over every point first) the odd
+// point's verdict adds nothing to the motion's. Most odd points share their node so.
+bool TerrainMotionValidator::impliedByNeighbour(const CheckPoints& points, unsigned int i) const {
+  if (i % 2 == 0 || i >= points.steps()) return false;
+  const Eigen::Vector2d node = latticeNode(points.at(i));
+  return (i > 2 && latticeNode(points.at(i - 1)) == node) ||
+         (i + 1 < points.steps() && latticeNode(points.at(i + 1)) == node);
 }
 
 unsigned int TerrainMotionValidator::firstQuickFailure(const CheckPoints& points) const {

@@ -123,6 +123,7 @@ class RecordingTerrain : public test::AnalyticTerrain {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       asked_.insert({x, y});
+      ++requests_;
     }
     return AnalyticTerrain::estimate(x, y);
   }
@@ -130,11 +131,45 @@ class RecordingTerrain : public test::AnalyticTerrain {
     const std::lock_guard<std::mutex> lock(mutex_);
     return std::exchange(asked_, {});
   }
+  std::size_t takeRequests() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(requests_, 0);
+  }
 
  private:
   mutable std::mutex mutex_;
   mutable std::set<std::pair<double, double>> asked_;
+  mutable std::size_t requests_ = 0;
 };
+
+// checkMotion skips an odd (terrain-only) check point whose node an adjacent body-checked
+// point judges anyway: along an axis every location is then asked once, about one per two
+// check points; on random segments well under one per check point (each would ask one
+// without the skip). The verdicts are BothMotionChecksGiveTheSameVerdict's.
+TEST(TerrainMotionValidator, AMotionAsksFewerLocationsThanItHasCheckPoints) {
+  const double resolution = 0.15;
+  const auto terrain = std::make_shared<RecordingTerrain>();
+  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution};
+  const auto mv = scene.si->getMotionValidator();
+  const auto stepsOf = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return static_cast<std::size_t>(std::ceil((b - a).norm() / (0.5 * resolution)));
+  };
+  ASSERT_TRUE(mv->checkMotion(scene.state(1.0, 1.0).get(), scene.state(4.0, 1.0).get()));
+  const std::size_t axis_requests = terrain->takeRequests();
+  EXPECT_EQ(axis_requests, terrain->takeAsked().size());
+  EXPECT_LE(axis_requests, stepsOf({1.0, 1.0}, {4.0, 1.0}) / 2 + 2);
+  ompl::RNG rng(9);
+  std::size_t requests = 0, points = 0;
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::Vector2d a(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+    const Eigen::Vector2d b(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
+    ASSERT_TRUE(mv->checkMotion(scene.state(a.x(), a.y()).get(), scene.state(b.x(), b.y()).get()));
+    requests += terrain->takeRequests();
+    points += stepsOf(a, b);
+  }
+  std::cout << "random motions: " << requests << " estimate requests for " << points << " check points\n";
+  EXPECT_LT(static_cast<double>(requests), 0.8 * static_cast<double>(points));
+}
 
 // Interior check points are judged at nodes of the resolution's lattice, so a motion next
 // to one already checked asks for no new location but its own end and a node or two; and

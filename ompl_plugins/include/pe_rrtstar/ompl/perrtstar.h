@@ -52,6 +52,12 @@ namespace pe_rrtstar::ompl_layer {
 /// deterministic. clear() forgets the tree and the obstacles.
 class PERRTstar : public ompl::geometric::InformedRRTstar {
  public:
+  /// Default goal_bias. A goal sample is drawn only while the tree holds no goal motion,
+  /// so the bias shapes the search for the first solution and nothing after it: against
+  /// RRT*'s 0.05 it found the first solution two to three times sooner on the hillside,
+  /// the garden and the park, at no cost at 0.5 s (docs/benchmarks.md; 0.3 was no better).
+  static constexpr double kDefaultGoalBias = 0.2;
+
   /// `obstacles` null: setup() takes the validity checker's ObstacleSet if it is a
   /// TerrainValidityChecker, else creates one. \throws InputError if estimator is null.
   PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const TerrainEstimator> estimator,
@@ -85,7 +91,8 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// Steering range, metres: 0 (automatic, from the space's extent at setup()) or finite
   /// and > 0. \throws InputError otherwise (negative, NaN, infinite).
   void setRange(double distance);
-  /// Probability of sampling the goal, in [0, 1]. \throws InputError otherwise.
+  /// Probability of sampling the goal, in [0, 1] (default kDefaultGoalBias).
+  /// \throws InputError otherwise.
   void setGoalBias(double bias);
   /// Rewiring radius / k factor s (r = s·r*), finite and >= 1: below 1 RRT* loses its
   /// asymptotic optimality (OMPL asks for s > 1; 1 is kept as the boundary OMPL suggests).

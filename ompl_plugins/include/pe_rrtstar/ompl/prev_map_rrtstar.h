@@ -6,6 +6,7 @@
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/ompl/grid_terrain_estimator.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
+#include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include <ompl/base/Planner.h>
@@ -33,7 +34,8 @@ struct PrevMapOptions {
 /// copied into this planner's problem definition (exact only if the goal region is reached).
 ///
 /// Parameters: grid_resolution [0.01, 10] m, inflation_radius [0, 10] m, range [0, 10000] m,
-/// goal_bias [0, 1], rewire_factor [1, 2]; applied at solve(), so order-independent.
+/// goal_bias [0, 1] (default PERRTstar's), rewire_factor [1, 2]; applied at solve(), so
+/// order-independent.
 /// Progress properties: "best cost REAL", "iterations INTEGER", "grid cells INTEGER".
 class PrevMapRRTstar : public ompl::base::Planner {
  public:
@@ -69,7 +71,7 @@ class PrevMapRRTstar : public ompl::base::Planner {
   std::shared_ptr<const TerrainEstimator> estimator_;
   PrevMapOptions options_;
   double range_ = 0.0;
-  double goal_bias_ = 0.05;
+  double goal_bias_ = PERRTstar::kDefaultGoalBias;  // the same search for the first solution
   double rewire_factor_ = 1.1;
   std::shared_ptr<GridTerrainEstimator> grid_;
   std::shared_ptr<ObstacleSet> grid_obstacles_;

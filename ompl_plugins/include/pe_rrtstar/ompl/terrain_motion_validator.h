@@ -46,6 +46,9 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   Eigen::Vector2d latticeNode(const ompl::base::State* state) const;
   class CheckPoints;
   bool validAt(const CheckPoints& points, unsigned int i, double yaw) const;
+  /// Whether check point i's verdict follows from an adjacent point's (checkMotion only:
+  /// the verdict is the same, the first failing point may not be).
+  bool impliedByNeighbour(const CheckPoints& points, unsigned int i) const;
   /// Index of the first check point failing the estimate-free checks, or 0 if none.
   unsigned int firstQuickFailure(const CheckPoints& points) const;
   /// Index of the first invalid check point in 1..n (n = number of steps), or 0 if none.
