@@ -1,7 +1,7 @@
 // planner_cycles: memory of one PE-RRT* planner over many solve()/clear() cycles (issue 8).
 //
-//   planner_cycles [--cycles N] [--iterations N] [--cache-capacity N] [--preset NAME]
-//                  [--size M] [--resolution M] [--scene-seed N] [--seed N]
+//   planner_cycles [--cycles N] [--iterations N] [--cache-capacity N] [--rigid-cache-capacity N]
+//                  [--preset NAME] [--size M] [--resolution M] [--scene-seed N] [--seed N]
 //
 // Builds one problem (makeTerrainProblem) on a generated scene (hillside, 16 m at 5 cm by
 // default, as scripts/planner-soak.sh) and runs N cycles (100) of solve() for a fixed
@@ -10,7 +10,9 @@
 // in use (mallinfo2; 0 under valgrind, which replaces malloc) and the tree size.
 // --cache-capacity sets the estimator's cache_capacity (its default unless given; 0: no
 // cache). The cache keeps every queried (x, y) up to that bound, so it grows with every
-// new sample until full: with it off, what remains is the planner's own memory.
+// new sample until full. --rigid-cache-capacity sets the body check's cache of rigid points
+// per lattice node (RobotBodyOptions::rigid_cache_capacity) likewise. With both off, what
+// remains is the planner's own memory.
 // See docs/reliability.md "Memory over solve()/clear() cycles".
 
 #include "pe_rrtstar/estimation/splane_estimator.h"
@@ -44,6 +46,7 @@ struct Options {
   unsigned cycles = 100;
   unsigned iterations = 500;
   std::size_t cache_capacity = pe_rrtstar::EstimatorParameters{}.cache_capacity;
+  std::size_t rigid_cache_capacity = pl::RobotBodyOptions{}.rigid_cache_capacity;
   std::string preset = "hillside";
   double size = 16.0;
   double resolution = 0.05;
@@ -53,8 +56,8 @@ struct Options {
 
 [[noreturn]] void usage(const std::string& problem) {
   std::cerr << "planner_cycles: " << problem
-            << "\nusage: planner_cycles [--cycles N] [--iterations N] [--cache-capacity N] [--preset NAME] "
-               "[--size M] [--resolution M] [--scene-seed N] [--seed N]\n";
+            << "\nusage: planner_cycles [--cycles N] [--iterations N] [--cache-capacity N] "
+               "[--rigid-cache-capacity N] [--preset NAME] [--size M] [--resolution M] [--scene-seed N] [--seed N]\n";
   std::exit(2);
 }
 
@@ -68,6 +71,7 @@ Options parseOptions(int argc, char** argv) {
       if (key == "--cycles") o.cycles = static_cast<unsigned>(std::stoul(value));
       else if (key == "--iterations") o.iterations = static_cast<unsigned>(std::stoul(value));
       else if (key == "--cache-capacity") o.cache_capacity = std::stoull(value);
+      else if (key == "--rigid-cache-capacity") o.rigid_cache_capacity = std::stoull(value);
       else if (key == "--preset") o.preset = value;
       else if (key == "--size") o.size = std::stod(value);
       else if (key == "--resolution") o.resolution = std::stod(value);
@@ -105,6 +109,7 @@ pl::TerrainProblem buildProblem(const pe_rrtstar::Scene& scene, const Options& o
   pl::TerrainProblemInputs in = pl::sceneProblemInputs(
       scene, std::make_shared<const pe_rrtstar::SPlaneEstimator>(map, scene.trajectory, params), map, params);
   in.origin = "planner_cycles";
+  in.body.rigid_cache_capacity = o.rigid_cache_capacity;
   return pl::makeTerrainProblem(in);
 }
 
@@ -124,6 +129,7 @@ int main(int argc, char** argv) {
   planner->setup();
   std::cout << "scene " << o.preset << " " << o.size << " m at " << o.resolution << " m (" << scene.points.size()
             << " points), " << o.iterations << " iterations a cycle, estimate cache capacity " << o.cache_capacity
+            << ", rigid-point cache capacity " << o.rigid_cache_capacity
             << "\ncycle rss_kib heap_kib tree_size solved\n";
   std::cout << 0 << " " << residentKiB() << " " << heapInUseKiB() << " 0 -" << std::endl;
   for (unsigned c = 1; c <= o.cycles; ++c) {

@@ -147,6 +147,24 @@ RunResult plan(const TestScene& s, const std::string& planner_name) {
   return r;
 }
 
+// Whether `path` passes PE-RRT*'s state and edge checks (terrain and body) on the scene,
+// with no obstacle known yet (so no inflation disc): can PE-RRT* take a baseline's path?
+bool validUnderPe(const TestScene& s, const std::vector<Eigen::Vector2d>& path) {
+  const auto params = parametersOf(s, pe_rrtstar::EstimatorMode::kPe);
+  auto estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(s.map, s.scene.trajectory, params);
+  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(s.scene, estimator, s.map, params);
+  inputs.check_endpoint_terrain = false;
+  const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
+  ompl::geometric::PathGeometric geometric(problem.si);
+  ob::ScopedState<> state(problem.si->getStateSpace());
+  for (const Eigen::Vector2d& p : path) {
+    state[0] = p.x();
+    state[1] = p.y();
+    geometric.append(state.get());
+  }
+  return !path.empty() && geometric.check();
+}
+
 void print(const std::string& what, const RunResult& r) {
   std::cout << "  " << what << ": exact " << r.exact << ", length_3d " << r.metrics.length_3d << " m, pe cost "
             << r.pe_cost << ", min clearance " << r.metrics.min_clearance << " m, collision "
@@ -226,7 +244,9 @@ TEST_F(ScenePlanning, PeRrtStarSolvesSafelyInPark) { expectSafePeRuns("park", {1
 // The paper's hillside claims, over seeds. Pro-RRT* (no map: it sees no tree) collides with
 // a tree in some runs: asserted. PE-RRT* shorter and cheaper than PF-RRT* (which detours
 // around grass it takes for ground): does not hold on these scenes at 1 s (see
-// docs/benchmarks.md "## Planner"), so the numbers are printed, not asserted.
+// docs/table1.md, "Why PF-RRT* does not detour here"), so the numbers are printed, not
+// asserted, with whether PF-RRT*'s path would pass PE-RRT*'s own checks (where it does
+// not, PE-RRT*'s longer path is no search failure).
 TEST_F(ScenePlanning, HillsideBaselinesAgainstPeRrtStar) {
   const std::vector<std::uint64_t> seeds = {1, 2, 3};
   double pe_length = 0, pf_length = 0, pe_cost = 0, pf_cost = 0;
@@ -239,6 +259,7 @@ TEST_F(ScenePlanning, HillsideBaselinesAgainstPeRrtStar) {
     print("hillside " + std::to_string(seed) + " PE-RRT* ", pe);
     print("hillside " + std::to_string(seed) + " PF-RRT* ", pf);
     print("hillside " + std::to_string(seed) + " Pro-RRT*", pro);
+    std::cout << "    PF-RRT*'s path passes PE-RRT*'s checks: " << (validUnderPe(s, pf.path) ? "yes" : "no") << "\n";
     ASSERT_TRUE(pe.exact && pf.exact) << "seed " << seed;
     pe_length += pe.metrics.length_3d;
     pf_length += pf.metrics.length_3d;
