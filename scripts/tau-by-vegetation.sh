@@ -2,8 +2,9 @@
 # What each estimator makes of vegetation (docs/table1.md): N seeded query points uniform
 # over a scene's planning bounds, estimated with `perrt estimate` in pe and in pf mode, binned
 # by the ground truth's vegetation height there. Prints, per bin, the median tau of each
-# mode, the share each calls an obstacle, their median var_z and pe's median vegetation
-# depth h (where finite). Points without a surface (z NaN) in either mode are left out.
+# mode, the share each calls an obstacle, their median var_z, and pe's median vegetation
+# depth h and its median error against the truth (where h is finite). Points without a
+# surface (z NaN) in either mode are left out.
 #   scripts/tau-by-vegetation.sh [CONFIG=examples/hillside.cfg] [N=4000] [SEED=1]
 # The scene is generated first if missing (`perrt plan` does that; PERRT selects the program).
 set -euo pipefail
@@ -56,8 +57,9 @@ def vegetation(x, y):
     return grid[r][c] if 0 <= r < rows and 0 <= c < cols else math.nan
 pe, pf = list(csv.DictReader(open(pe_path))), list(csv.DictReader(open(pf_path)))
 bins = [(0.0, 0.001), (0.001, 0.10), (0.10, 0.15), (0.15, 0.20), (0.20, 0.25), (0.25, 0.30), (0.30, 10.0)]
-print("| true vegetation (m) | points | tau pe | tau pf | obstacle pe | obstacle pf | var_z pe (m²) | var_z pf (m²) | h pe (m) |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+print("| true vegetation (m) | points | tau pe | tau pf | obstacle pe | obstacle pf | var_z pe (m²) | var_z pf (m²) "
+      "| h pe (m) | h pe − true (m) |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for lo, hi in bins:
     sel = [i for i in range(len(pe)) if lo <= vegetation(float(pe[i]["x"]), float(pe[i]["y"])) < hi
            and math.isfinite(float(pe[i]["z"])) and math.isfinite(float(pf[i]["z"]))]
@@ -67,8 +69,10 @@ for lo, hi in bins:
         values = [float(table[i][key]) for i in sel if math.isfinite(float(table[i][key]))]
         return statistics.median(values) if values else math.nan
     share = lambda table: sum(int(table[i]["obstacle"]) for i in sel) / len(sel)
+    error = [float(pe[i]["h"]) - vegetation(float(pe[i]["x"]), float(pe[i]["y"])) for i in sel
+             if math.isfinite(float(pe[i]["h"]))]
     label = "0" if hi <= 0.001 else ("> %.2f" % lo if hi > 1.0 else "%.2f–%.2f" % (lo, hi))
-    print("| %s | %d | %.3f | %.3f | %.2f | %.2f | %.5f | %.5f | %.3f |" % (
+    print("| %s | %d | %.3f | %.3f | %.2f | %.2f | %.5f | %.5f | %.3f | %.3f |" % (
         label, len(sel), med(pe, "tau"), med(pf, "tau"), share(pe), share(pf), med(pe, "var_z"), med(pf, "var_z"),
-        med(pe, "h")))
+        med(pe, "h"), statistics.median(error) if error else math.nan))
 EOF
