@@ -158,7 +158,7 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
 
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
   std::vector<Eigen::Vector3d> rigid;
-  if (!body_.enabled || !map_ || map_->empty()) return rigid;
+  if (!checksBody()) return rigid;
   forEachRigidPoint(e, footprintRadius(supportNormal(e)),
                     [&](const Eigen::Vector3f&, const Eigen::Vector3d& p) { rigid.push_back(p); });
   return rigid;
@@ -182,12 +182,11 @@ TerrainValidityChecker::LocalPoints TerrainValidityChecker::rigidPointsNear(cons
 
 bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at,
                                                      double yaw, double reach) const {
-  const TerrainEstimate posed = onSupportAt(node, at);
   if (!rigid_cache_ || !std::isfinite(reach) || !((at - Eigen::Vector2d(node.x, node.y)).norm() <= reach))
-    return bodyCollides(posed, &yaw, 1);
-  if (!body_.enabled || !map_ || map_->empty()) return false;
+    return bodyCollides(onSupportAt(node, at), &yaw, 1);
+  if (!checksBody()) return false;
   const LocalPoints near = rigidPointsNear(node, reach);
-  if (!near) return false;  // the common case
+  if (!near) return false;  // the common case: no estimate is posed, no point filtered
   // The uncached query's own disc test, in the same float map-local coordinates.
   const Eigen::Vector3d& origin = map_->origin();
   const float x = static_cast<float>(at.x() - origin.x()), y = static_cast<float>(at.y() - origin.y());
@@ -197,7 +196,7 @@ bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node
     const float dx = local.x() - x, dy = local.y() - y;
     if (dx * dx + dy * dy <= r * r) rigid.push_back(map_->toInput(local));
   }
-  return collidesWith(posed, rigid, &yaw, 1);
+  return collidesWith(onSupportAt(node, at), rigid, &yaw, 1);
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {

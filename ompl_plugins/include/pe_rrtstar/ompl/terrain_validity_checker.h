@@ -114,6 +114,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   using RigidCache = ShardedCache<ExactKey<6>, LocalPoints>;
 
   bool checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const;
+  /// Whether the body is checked at all: enabled, with a non-empty map.
+  bool checksBody() const { return body_.enabled && map_ && !map_->empty(); }
   bool bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const;
   /// Whether the body at `at`, heading `yaw`, on the S-Plane of `node` hits a rigid point,
   /// through the cache when `at` is within `reach` of the node.
