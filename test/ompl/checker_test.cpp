@@ -253,20 +253,41 @@ TEST_F(TerrainChecker, BothMotionChecksGiveTheSameVerdict) {
   EXPECT_LT(invalid, 360);
 }
 
+// A 4 m × 4 m map of the plane z = gx·x + gy·y (points `spacing` apart) with vertical
+// cylinders of points on it (trunks, rocks: {x, y, radius, height}), its analytic terrain
+// and the space over it.
+struct SlopeScene {
+  std::shared_ptr<PointCloudMap> map;
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  ompl::base::SpaceInformationPtr si;
+};
+SlopeScene slopeScene(double gx, double gy, double spacing, const std::vector<std::array<double, 4>>& cylinders) {
+  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, spacing, 0.0, gx, gy);
+  for (const auto& [x, y, radius, height] : cylinders) {
+    const double ground = gx * x + gy * y;
+    const auto c = test::trunk(x, y, radius, ground, ground + height, 0.02);
+    pts.insert(pts.end(), c.begin(), c.end());
+  }
+  SlopeScene scene;
+  scene.map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+  scene.terrain->lo = {0.0, 0.0};
+  scene.terrain->hi = {4.0, 4.0};
+  scene.terrain->gx = gx;
+  scene.terrain->gy = gy;
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 4.0);
+  scene.si = std::make_shared<ompl::base::SpaceInformation>(space);
+  return scene;
+}
+
 // A flat map with a trunk at (2, 2): rigid points higher than h_crit within the body.
 class BodyChecker : public ::testing::Test {
  protected:
   BodyChecker() {
-    auto pts = test::tiltedPlane(2.0, 2.0, 2.0, 0.05, 0.0, 0.0, 0.0);
-    const auto trunk = test::trunk(2.0, 2.0, 0.05, 0.0, 1.0, 0.02);
-    pts.insert(pts.end(), trunk.begin(), trunk.end());
-    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
-    terrain->lo = {0.0, 0.0};
-    terrain->hi = {4.0, 4.0};
-    terrain->gx = 0.0;
-    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-    space->setBounds(0.0, 4.0);
-    si = std::make_shared<ompl::base::SpaceInformation>(space);
+    const SlopeScene scene = slopeScene(0.0, 0.0, 0.05, {{2.0, 2.0, 0.05, 1.0}});
+    map = scene.map;
+    terrain = scene.terrain;
+    si = scene.si;
     body.padding = 0.0;  // the bare box; PaddingWidensTheBoxAcrossTheHeading tests the margin
     checker = std::make_shared<TerrainValidityChecker>(si, terrain, std::make_shared<ObstacleSet>(), body, map);
   }
@@ -276,7 +297,7 @@ class BodyChecker : public ::testing::Test {
     s[1] = y;
     return s;
   }
-  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<test::AnalyticTerrain> terrain;
   std::shared_ptr<PointCloudMap> map;
   ompl_layer::RobotBodyOptions body;  // 0.6 × 0.4 × 0.4 m, h_crit 0.3 m, no padding
   ompl::base::SpaceInformationPtr si;
@@ -327,33 +348,6 @@ TEST_F(BodyChecker, PaddingWidensTheBoxAcrossTheHeading) {
   EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), padded, map), InputError);
   padded.padding = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), padded, map), InputError);
-}
-
-// A 4 m × 4 m map of the plane z = gx·x + gy·y (points `spacing` apart) with vertical
-// cylinders of points on it (trunks, rocks: {x, y, radius, height}), its analytic terrain
-// and the space over it.
-struct SlopeScene {
-  std::shared_ptr<PointCloudMap> map;
-  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
-  ompl::base::SpaceInformationPtr si;
-};
-SlopeScene slopeScene(double gx, double gy, double spacing, const std::vector<std::array<double, 4>>& cylinders) {
-  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, spacing, 0.0, gx, gy);
-  for (const auto& [x, y, radius, height] : cylinders) {
-    const double ground = gx * x + gy * y;
-    const auto c = test::trunk(x, y, radius, ground, ground + height, 0.02);
-    pts.insert(pts.end(), c.begin(), c.end());
-  }
-  SlopeScene scene;
-  scene.map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
-  scene.terrain->lo = {0.0, 0.0};
-  scene.terrain->hi = {4.0, 4.0};
-  scene.terrain->gx = gx;
-  scene.terrain->gy = gy;
-  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-  space->setBounds(0.0, 4.0);
-  scene.si = std::make_shared<ompl::base::SpaceInformation>(space);
-  return scene;
 }
 
 // On a 25° slope the box leans downhill, and its uphill face rises away from a trunk uphill:
