@@ -132,6 +132,8 @@ void PERRTstar::setRewireFactor(double factor) {
 
 void PERRTstar::setup() {
   ompl::geometric::InformedRRTstar::setup();
+  traversability_ = std::dynamic_pointer_cast<const TraversabilityObjective>(opt_);
+  supports_.clear();
   const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si_->getStateValidityChecker());
   if (!obstacles_) obstacles_ = checker ? checker->obstacles() : std::make_shared<ObstacleSet>(inflation_radius_);
   obstacles_->setInflationRadius(inflation_radius_);
@@ -151,6 +153,7 @@ void PERRTstar::clear() {
   if (obstacles_) obstacles_->clear();
   pruned_nodes_ = 0;
   best_path_.clear();
+  supports_.clear();
 }
 
 bool PERRTstar::isStartMotion(const Motion* m) const {
@@ -166,6 +169,7 @@ void PERRTstar::addStartMotions() {
     motion->cost = opt_->identityCost();
     motion->inGoal = goal->isSatisfied(motion->state);
     Motion* raw = motion.release();  // owned by the tree from here on (freed by RRTstar::freeMemory)
+    rememberSupport(raw);
     nn_->add(raw);
     startMotions_.push_back(raw);
     if (raw->inGoal) goalMotions_.push_back(raw);
@@ -241,6 +245,7 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
     }
     extend(candidate, nearest, scratch);
   }
+  supports_.erase(scratch.probe.get());  // the probe is freed on return
   return reportSolution();
 }
 
@@ -263,7 +268,8 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
   si_->copyState(owned->state, candidate);
   Motion* motion = owned.release();  // owned by the tree from here on
   motion->parent = parent;
-  motion->incCost = opt_->motionCost(parent->state, motion->state);
+  rememberSupport(motion);
+  motion->incCost = edgeCost(parent, motion);
   motion->cost = opt_->combineCosts(parent->cost, motion->incCost);
   nn_->add(motion);
   parent->children.push_back(motion);
@@ -276,15 +282,16 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
 }
 
 PERRTstar::Motion* PERRTstar::chooseParent(const ompl::base::State* candidate, Motion* nearest,
-                                          Scratch& scratch) const {
+                                          Scratch& scratch) {
   si_->copyState(scratch.probe->state, candidate);
+  rememberSupport(scratch.probe.get());
   getNeighbors(scratch.probe.get(), scratch.neighbours);
   auto& nbh = scratch.neighbours;
   if (std::find(nbh.begin(), nbh.end(), nearest) == nbh.end()) nbh.push_back(nearest);
   scratch.inc_costs.resize(nbh.size());
   scratch.costs.resize(nbh.size());
   for (std::size_t i = 0; i < nbh.size(); ++i) {
-    scratch.inc_costs[i] = opt_->motionCost(nbh[i]->state, candidate);
+    scratch.inc_costs[i] = edgeCost(nbh[i], scratch.probe.get());
     scratch.costs[i] = opt_->combineCosts(nbh[i]->cost, scratch.inc_costs[i]);
   }
   scratch.order.resize(nbh.size());
@@ -307,7 +314,7 @@ void PERRTstar::rewire(Motion* motion, const std::vector<Motion*>& neighbours) {
   for (Motion* n : neighbours) {
     if (n == motion->parent || n->parent == nullptr) continue;  // never give a start a parent
     if (si_->distance(motion->state, n->state) > reach) continue;
-    const ompl::base::Cost inc = opt_->motionCost(motion->state, n->state);  // τ of the neighbour
+    const ompl::base::Cost inc = edgeCost(motion, n);  // τ of the neighbour
     const ompl::base::Cost through = opt_->combineCosts(motion->cost, inc);
     if (!opt_->isCostBetterThan(through, n->cost)) continue;
     if (!si_->checkMotion(motion->state, n->state)) continue;
@@ -318,6 +325,21 @@ void PERRTstar::rewire(Motion* motion, const std::vector<Motion*>& neighbours) {
     motion->children.push_back(n);
     updateChildCosts(n);
   }
+}
+
+ompl::base::Cost PERRTstar::edgeCost(const Motion* from, const Motion* to) {
+  if (!traversability_) return opt_->motionCost(from->state, to->state);
+  return traversability_->motionCost(supportOf(from), supportOf(to));
+}
+
+void PERRTstar::rememberSupport(const Motion* m) {
+  if (traversability_) supports_[m] = traversability_->support(m->state);
+}
+
+const TraversabilityObjective::Support& PERRTstar::supportOf(const Motion* m) {
+  auto it = supports_.find(m);
+  if (it == supports_.end()) it = supports_.emplace(m, traversability_->support(m->state)).first;
+  return it->second;
 }
 
 void PERRTstar::updateBestGoalMotion() {
@@ -411,7 +433,10 @@ std::size_t PERRTstar::purnBranch(const Eigen::Vector2d& centre) {
   }
   updateBestGoalMotion();
   const MotionDeleter deleter{si_.get()};
-  for (Motion* m : dead) deleter(m);
+  for (Motion* m : dead) {
+    supports_.erase(m);
+    deleter(m);
+  }
   return dead.size();
 }
 

@@ -29,15 +29,28 @@ TraversabilityObjective::TraversabilityObjective(const ompl::base::SpaceInformat
 
 ompl::base::Cost TraversabilityObjective::stateCost(const ompl::base::State* /*s*/) const { return identityCost(); }
 
+TraversabilityObjective::Support TraversabilityObjective::support(const ompl::base::State* s) const {
+  Support out;
+  out.xy = xy(s);
+  const TerrainEstimate e = estimator_->estimate(out.xy.x(), out.xy.y());
+  out.z = e.support.z;
+  out.has_surface = e.has_surface;
+  out.traversable = e.traversable();
+  out.traversability = e.traversability;
+  return out;
+}
+
 ompl::base::Cost TraversabilityObjective::motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  const Eigen::Vector2d a = xy(s1);
-  const Eigen::Vector2d b = xy(s2);
-  const TerrainEstimate child = estimator_->estimate(b.x(), b.y());
-  if (!child.traversable()) return infiniteCost();
-  const TerrainEstimate parent = estimator_->estimate(a.x(), a.y());
-  const double dz = parent.has_surface ? child.support.z - parent.support.z : 0.0;
-  const double d = std::sqrt((b - a).squaredNorm() + dz * dz);
-  return ompl::base::Cost(d / (1.0 - child.traversability));
+  const Support child = support(s2);
+  if (!child.traversable) return infiniteCost();  // s1 need not be estimated
+  return motionCost(support(s1), child);
+}
+
+ompl::base::Cost TraversabilityObjective::motionCost(const Support& from, const Support& to) const {
+  if (!to.traversable) return infiniteCost();
+  const double dz = from.has_surface ? to.z - from.z : 0.0;
+  const double d = std::sqrt((to.xy - from.xy).squaredNorm() + dz * dz);
+  return ompl::base::Cost(d / (1.0 - to.traversability));
 }
 
 ompl::base::Cost TraversabilityObjective::motionCostHeuristic(const ompl::base::State* s1,

@@ -60,6 +60,24 @@ TEST_F(TraversabilityObjectiveTest, ObstacleChildIsInfiniteAndHeuristicIsAdmissi
   EXPECT_THROW(ompl_layer::TraversabilityObjective(scene.si, nullptr), InputError);
 }
 
+// PERRTstar costs edges from Supports it remembers: they must give motionCost's own value,
+// bit for bit, also into the wall (infinite) and from outside the map (no surface).
+TEST_F(TraversabilityObjectiveTest, CostFromSupportsEqualsCostFromStates) {
+  const auto& opt = *scene.objective;
+  ompl::RNG rng(4);
+  int infinite = 0, no_surface = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto p = scene.state(rng.uniformReal(-1, 11), rng.uniformReal(-1, 7));
+    const auto q = scene.state(rng.uniformReal(-1, 11), rng.uniformReal(-1, 7));
+    const double from_states = opt.motionCost(p.get(), q.get()).value();
+    EXPECT_EQ(opt.motionCost(opt.support(p.get()), opt.support(q.get())).value(), from_states) << i;
+    infinite += std::isinf(from_states) ? 1 : 0;
+    no_surface += opt.support(p.get()).has_surface ? 0 : 1;
+  }
+  EXPECT_GT(infinite, 0);
+  EXPECT_GT(no_surface, 0);
+}
+
 TEST_F(TraversabilityObjectiveTest, RecomputedPathCostEqualsObjectiveSum) {
   ompl::geometric::PathGeometric path(scene.si);
   for (const auto& p : {Eigen::Vector2d(1, 1), Eigen::Vector2d(2.5, 2), Eigen::Vector2d(4, 5), Eigen::Vector2d(6, 5)})

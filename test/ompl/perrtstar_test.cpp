@@ -19,6 +19,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -337,6 +338,57 @@ TEST_F(PERRTstarScene, SameSeedSamePath) {
   ASSERT_EQ(first.first.size(), second.first.size());
   for (std::size_t i = 0; i < first.first.size(); ++i) EXPECT_EQ(first.first[i], second.first[i]) << i;
   EXPECT_EQ(first.second, second.second);
+}
+
+// Forwards every cost to a TraversabilityObjective without being one, so PERRTstar costs
+// its edges through motionCost(state, state) instead of its remembered Supports.
+class ForwardingObjective : public ompl::base::OptimizationObjective {
+ public:
+  explicit ForwardingObjective(std::shared_ptr<const ompl_layer::TraversabilityObjective> inner)
+      : ompl::base::OptimizationObjective(inner->getSpaceInformation()), inner_(std::move(inner)) {
+    setCostToGoHeuristic(&ompl::base::goalRegionCostToGo);
+  }
+  ompl::base::Cost stateCost(const ompl::base::State* s) const override { return inner_->stateCost(s); }
+  ompl::base::Cost motionCost(const ompl::base::State* a, const ompl::base::State* b) const override {
+    return inner_->motionCost(a, b);
+  }
+  ompl::base::Cost motionCostHeuristic(const ompl::base::State* a, const ompl::base::State* b) const override {
+    return inner_->motionCostHeuristic(a, b);
+  }
+  bool isSymmetric() const override { return false; }
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& pdef,
+                                                           unsigned int calls) const override {
+    return inner_->allocInformedStateSampler(pdef, calls);
+  }
+
+ private:
+  std::shared_ptr<const ompl_layer::TraversabilityObjective> inner_;
+};
+
+// The Supports PERRTstar remembers per motion (and forgets with the motions PurnBranch
+// frees) must cost every edge exactly as the objective does: same tree, same path.
+TEST_F(PERRTstarScene, RememberedSupportsCostEdgesAsTheObjectiveDoes) {
+  for (const std::uint32_t seed : {5u, 6u}) {
+    auto run = [&](bool forward) {
+      ompl::RNG::setSeed(seed);
+      test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
+      if (forward) scene.pdef->setOptimizationObjective(std::make_shared<ForwardingObjective>(scene.objective));
+      auto planner = makePlanner(scene);
+      solveIterations(*planner, 1500);
+      solveIterations(*planner, 500);  // a second solve on the same tree, with a new probe motion
+      ompl::base::PlannerData data(scene.si);
+      planner->getPlannerData(data);
+      return std::make_tuple(solvedPath(scene), planner->bestCost().value(), data.numVertices(),
+                             planner->numPrunedNodes());
+    };
+    const auto remembered = run(false);
+    const auto asked = run(true);
+    EXPECT_GT(std::get<3>(remembered), 0u) << "seed " << seed << ": PurnBranch must have freed motions";
+    EXPECT_EQ(std::get<0>(remembered), std::get<0>(asked)) << "seed " << seed;
+    EXPECT_EQ(std::get<1>(remembered), std::get<1>(asked)) << "seed " << seed;
+    EXPECT_EQ(std::get<2>(remembered), std::get<2>(asked)) << "seed " << seed;
+    EXPECT_EQ(std::get<3>(remembered), std::get<3>(asked)) << "seed " << seed;
+  }
 }
 
 TEST_F(PERRTstarScene, ClearForgetsTreeAndObstacles) {

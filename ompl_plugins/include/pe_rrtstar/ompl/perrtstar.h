@@ -5,6 +5,7 @@
 
 #include "pe_rrtstar/estimation/terrain_estimate.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
+#include "pe_rrtstar/ompl/traversability_objective.h"
 
 #include <Eigen/Core>
 
@@ -16,6 +17,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace pe_rrtstar::ompl_layer {
@@ -143,8 +145,14 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   bool allocateSamplers();
   bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
   void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
-  Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) const;
+  Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
   void rewire(Motion* motion, const std::vector<Motion*>& neighbours);
+  /// opt_->motionCost(from->state, to->state), from the motions' remembered Supports when
+  /// the objective is a TraversabilityObjective.
+  ompl::base::Cost edgeCost(const Motion* from, const Motion* to);
+  /// Estimates m's Support again (a freed motion's address can come back).
+  void rememberSupport(const Motion* m);
+  const TraversabilityObjective::Support& supportOf(const Motion* m);
   bool isStartMotion(const Motion* m) const;
   /// Non-start motions that lie within inflation_radius of `centre` or whose edge from
   /// their parent passes within it (2D). An edge from a start inside the disc counts only
@@ -165,6 +173,13 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// The best path's vertices (goal first) for sampleNearBestPath; emptied whenever the
   /// best goal motion or its cost changes, which is whenever the path can have changed.
   std::vector<Eigen::Vector2d> best_path_;
+  /// opt_ when it is a TraversabilityObjective (set by setup()), else null.
+  std::shared_ptr<const TraversabilityObjective> traversability_;
+  /// Supports of the tree's motions (and the probe's): RRT* costs each vertex's edges to
+  /// dozens of neighbours, and a look-up here is several times cheaper than the
+  /// estimator's, which copies a whole TerrainEstimate. Erased with the motions PurnBranch
+  /// frees, emptied by setup() and clear().
+  std::unordered_map<const Motion*, TraversabilityObjective::Support> supports_;
 };
 
 }  // namespace pe_rrtstar::ompl_layer

@@ -4,6 +4,8 @@
 
 #include "pe_rrtstar/estimation/terrain_estimate.h"
 
+#include <Eigen/Core>
+
 #include <ompl/base/OptimizationObjective.h>
 
 #include <memory>
@@ -25,8 +27,24 @@ class TraversabilityObjective : public ompl::base::OptimizationObjective {
   /// \throws InputError if estimator is null.
   TraversabilityObjective(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const TerrainEstimator> estimator);
 
+  /// What the cost of a motion needs to know of one of its ends: one estimator look-up.
+  struct Support {
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero();  ///< The state, metres.
+    double z = 0.0;                                ///< S-Plane height at xy, metres.
+    bool has_surface = false;
+    bool traversable = false;     ///< TerrainEstimate::traversable().
+    double traversability = 1.0;  ///< τ.
+  };
+
+  /// The Support of a 2D state (estimated at its x, y).
+  Support support(const ompl::base::State* s) const;
+
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
   ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  /// motionCost from the two ends' Supports: equal to motionCost(s1, s2) for
+  /// from = support(s1), to = support(s2). A planner that keeps its vertices' Supports
+  /// costs an edge without asking the estimator.
+  ompl::base::Cost motionCost(const Support& from, const Support& to) const;
   ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool isSymmetric() const override { return false; }
   ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& probDefn,
