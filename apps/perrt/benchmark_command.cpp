@@ -17,6 +17,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -71,10 +72,58 @@ std::string logPath(const pe_rrtstar::PlanConfig& c, const std::string& planner)
   return (out.parent_path() / (out.stem().string() + "." + planner + out.extension().string())).string();
 }
 
-PlannerSummary benchmarkPlanner(const pe_rrtstar::PlanConfig& config, const PlanningInputs& inputs,
-                                const pe_rrtstar::ompl_layer::PlannerRegistry& registry, const std::string& name,
+// A planner of the benchmark with its problem, or why it cannot run.
+struct PreparedPlanner {
+  std::string name;
+  std::optional<PlanningProblem> problem;
+  std::string failure;
+};
+
+// Every planner's problem, built before any run: a [planner] key that no planner declares
+// (a typo) then stops the benchmark before it has spent its time. Each planner gets the
+// keys it declares; a planner that cannot run (a baseline may see the start or the goal
+// as untraversable, pro mode far from the drive) is a result, not a reason to stop.
+std::vector<PreparedPlanner> preparePlanners(const pe_rrtstar::PlanConfig& config, const PlanningInputs& inputs,
+                                             const pe_rrtstar::ompl_layer::PlannerRegistry& registry) {
+  std::vector<PreparedPlanner> prepared;
+  for (const auto& name : config.benchmark.planners) {
+    PreparedPlanner planner{name, std::nullopt, {}};
+    try {
+      planner.problem = makeProblem(config, inputs, registry, name, UndeclaredParameters::kSkip);
+    } catch (const pe_rrtstar::InputError& e) {
+      planner.failure = e.what();
+      std::cerr << "perrt benchmark: " << name << " cannot run: " << e.what() << "\n";
+    }
+    prepared.push_back(std::move(planner));
+  }
+  return prepared;
+}
+
+// \throws InputError for a [planner] entry that none of the planners that can run declares.
+void requireDeclared(const std::vector<pe_rrtstar::IniEntry>& entries, const std::vector<PreparedPlanner>& planners) {
+  const auto declares = [](const PreparedPlanner& p, const pe_rrtstar::IniEntry& e) {
+    const auto& undeclared = p.problem->undeclared_parameters;
+    return std::none_of(undeclared.begin(), undeclared.end(),
+                        [&](const pe_rrtstar::IniEntry& u) { return u.key == e.key; });
+  };
+  std::string runnable;
+  for (const auto& p : planners)
+    if (p.problem) runnable += (runnable.empty() ? "" : ", ") + p.name;
+  if (runnable.empty()) return;  // nothing runs: the failures say why
+  for (const auto& e : entries) {
+    bool declared = false;
+    for (const auto& p : planners) {
+      if (!p.problem) continue;
+      if (declares(p, e)) declared = true;
+      else std::cerr << "perrt benchmark: " << p.name << " has no parameter '" << e.key << "' (" << e.origin
+                     << "); it runs without it\n";
+    }
+    if (!declared) pe_rrtstar::throwEntryError(e, "no planner of the benchmark declares it (" + runnable + ")");
+  }
+}
+
+PlannerSummary benchmarkPlanner(const pe_rrtstar::PlanConfig& config, PlanningProblem& p, const std::string& name,
                                 const std::optional<pe_rrtstar::GroundTruth>& truth, const std::string& log) {
-  PlanningProblem p = makeProblem(config, inputs, registry, name);
   ompl::geometric::SimpleSetup ss(p.si);
   const auto& space = p.si->getStateSpace();
   ss.setStartAndGoalStates(ompl::base::ScopedState<>(space, p.pdef->getStartState(0)),
@@ -192,24 +241,24 @@ int runBenchmark(const std::vector<std::string>& args) {
     const auto registry = loadRegistry(config);
     const auto inputs = loadInputs(config);
     const auto truth = groundTruthOf(config);
-    for (const auto& planner : config.benchmark.planners) {
-      const std::string log = logPath(config, planner);
-      std::cout << "perrt benchmark: " << planner << " × " << config.benchmark.run_count << " runs of "
-                << config.benchmark.time_limit << " s on " << path << "\n";
-      try {
-        rows.push_back(benchmarkPlanner(config, inputs, registry, planner, truth, log));
-        logs.push_back(log);
-      } catch (const pe_rrtstar::InputError& e) {
-        // A baseline may see the start or goal as untraversable (pro mode far from the
-        // drive): that is a result, every run failed, not a reason to stop the benchmark.
+    std::vector<PreparedPlanner> planners = preparePlanners(config, inputs, registry);
+    requireDeclared(config.planner.parameters, planners);
+    for (auto& planner : planners) {
+      if (!planner.problem) {
         PlannerSummary failed;
         failed.scene = sceneName(config);
-        failed.planner = planner;
+        failed.planner = planner.name;
         failed.runs = config.benchmark.run_count;
-        failed.failure = e.what();
-        std::cerr << "perrt benchmark: " << planner << " cannot run: " << e.what() << "\n";
+        failed.failure = planner.failure;
         rows.push_back(failed);
+        continue;
       }
+      const std::string log = logPath(config, planner.name);
+      std::cout << "perrt benchmark: " << planner.name << " × " << config.benchmark.run_count << " runs of "
+                << config.benchmark.time_limit << " s on " << path << "\n";
+      rows.push_back(benchmarkPlanner(config, *planner.problem, planner.name, truth, log));
+      logs.push_back(log);
+      planner.problem.reset();  // its estimator's cache and tree go before the next planner runs
     }
     if (markdown.empty()) markdown = (fs::path(config.benchmark.output).parent_path() / "table1.md").string();
   }

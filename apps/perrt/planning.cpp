@@ -95,7 +95,8 @@ pe_rrtstar::ompl_layer::PlannerRegistry loadRegistry(const pe_rrtstar::PlanConfi
 }
 
 PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const PlanningInputs& inputs,
-                            const pe_rrtstar::ompl_layer::PlannerRegistry& registry, const std::string& planner_name) {
+                            const pe_rrtstar::ompl_layer::PlannerRegistry& registry, const std::string& planner_name,
+                            UndeclaredParameters undeclared) {
   PlanningProblem p;
   pe_rrtstar::EstimatorParameters params = config.estimator;
   params.mode = modeOfPlanner(planner_name);
@@ -119,7 +120,10 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   p.si = problem.si;
   p.pdef = problem.pdef;
   p.planner = registry.allocate(planner_name, p.si, problem.planner_context);
-  pe_rrtstar::ompl_layer::setPlannerParameters(*p.planner, config.planner.parameters);
+  if (undeclared == UndeclaredParameters::kSkip)
+    p.undeclared_parameters = pe_rrtstar::ompl_layer::setDeclaredPlannerParameters(*p.planner, config.planner.parameters);
+  else
+    pe_rrtstar::ompl_layer::setPlannerParameters(*p.planner, config.planner.parameters);
   p.planner->setProblemDefinition(p.pdef);
   p.planner->setup();
   return p;

@@ -38,15 +38,23 @@ struct PlanningProblem {
   ompl::base::ProblemDefinitionPtr pdef;
   ompl::base::PlannerPtr planner;
   double estimator_seconds = 0.0;  ///< Fitting the estimator's GPs.
+  /// [planner] entries the planner does not declare (only with UndeclaredParameters::kSkip).
+  std::vector<pe_rrtstar::IniEntry> undeclared_parameters;
 };
+
+/// What makeProblem does with a [planner] key the planner does not declare: `perrt plan`
+/// reports it; `perrt benchmark`, which gives one configuration to several planners,
+/// leaves it to the planners that declare it.
+enum class UndeclaredParameters { kError, kSkip };
 
 /// Builds the estimator of `planner_name`'s mode, the space (bounds from [problem] or the
 /// map's), checker, objective d/(1−τ), start and goal, and the planner from the registry
 /// with the configuration's parameters set by name.
 /// \throws InputError for a start or goal outside the bounds or not traversable, an unknown
-///         planner or parameter (naming the origin), a bad parameter value.
+///         planner or (with kError) parameter (naming the origin), a bad parameter value.
 PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const PlanningInputs& inputs,
-                            const pe_rrtstar::ompl_layer::PlannerRegistry& registry, const std::string& planner_name);
+                            const pe_rrtstar::ompl_layer::PlannerRegistry& registry, const std::string& planner_name,
+                            UndeclaredParameters undeclared = UndeclaredParameters::kError);
 
 /// The registry with the plugins of the search path and the configuration's plugin_path.
 pe_rrtstar::ompl_layer::PlannerRegistry loadRegistry(const pe_rrtstar::PlanConfig& config);

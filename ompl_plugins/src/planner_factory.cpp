@@ -70,28 +70,46 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base
   throw InputError("unknown planner '" + name + "'; known planners: " + joined(knownPlannerNames()));
 }
 
-void setPlannerParameters(ompl::base::Planner& planner, const std::vector<IniEntry>& entries) {
+namespace {
+
+// Sets one declared parameter. \throws InputError naming the entry for a value that does
+// not parse or that the planner rejects.
+void setDeclaredParameter(ompl::base::Planner& planner, const IniEntry& e) {
   auto& params = planner.params();
-  for (const auto& e : entries) {
-    if (!params.hasParam(e.key)) {
-      std::vector<std::string> names;
-      params.getParamNames(names);
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throwEntryError(e, "unknown parameter of planner '" + planner.getName() + "' (known: " + known + ")");
-    }
-    bool accepted = false;
-    try {
-      accepted = params.setParam(e.key, e.value);
-    } catch (const InputError& error) {  // a checking setter: its message names the limits
-      throwEntryError(e, error.what());
-    } catch (const std::runtime_error& error) {  // OMPL's parser: not a number it reads ("nan", "x")
-      throwEntryError(e, "not a value planner '" + planner.getName() + "' reads (" + error.what() + ")");
-    }
-    if (!accepted)
-      throwEntryError(e, "rejected by planner '" + planner.getName() + "' (range " +
-                                         params[e.key].getRangeSuggestion() + ")");
+  bool accepted = false;
+  try {
+    accepted = params.setParam(e.key, e.value);
+  } catch (const InputError& error) {  // a checking setter: its message names the limits
+    throwEntryError(e, error.what());
+  } catch (const std::runtime_error& error) {  // OMPL's parser: not a number it reads ("nan", "x")
+    throwEntryError(e, "not a value planner '" + planner.getName() + "' reads (" + error.what() + ")");
   }
+  if (!accepted)
+    throwEntryError(e, "rejected by planner '" + planner.getName() + "' (range " +
+                           params[e.key].getRangeSuggestion() + ")");
+}
+
+}  // namespace
+
+void setPlannerParameters(ompl::base::Planner& planner, const std::vector<IniEntry>& entries) {
+  for (const IniEntry& e : entries) {  // in order: the first bad entry is the one reported
+    if (!planner.params().hasParam(e.key)) {
+      std::vector<std::string> names;
+      planner.params().getParamNames(names);
+      throwEntryError(e, "unknown parameter of planner '" + planner.getName() + "' (known: " + joined(names) + ")");
+    }
+    setDeclaredParameter(planner, e);
+  }
+}
+
+std::vector<IniEntry> setDeclaredPlannerParameters(ompl::base::Planner& planner,
+                                                   const std::vector<IniEntry>& entries) {
+  std::vector<IniEntry> undeclared;
+  for (const IniEntry& e : entries) {
+    if (planner.params().hasParam(e.key)) setDeclaredParameter(planner, e);
+    else undeclared.push_back(e);
+  }
+  return undeclared;
 }
 
 }  // namespace pe_rrtstar::ompl_layer

@@ -81,5 +81,29 @@ TEST_F(PerrtPlan, RunsEveryBaselineByName) {
   }
 }
 
+// `perrt benchmark` gives one configuration to several planners: each gets the [planner]
+// keys it declares (path_bias is PE-RRT*'s, RRTstar has none), and a key that none of
+// them declares is a typo that stops the benchmark before any run.
+TEST_F(PerrtPlan, BenchmarkGivesEachPlannerTheParametersItDeclares) {
+  const std::string o = out("bench_keys");
+  const std::string common = "benchmark " + cfg() +
+                             " --set 'benchmark.planners=PERRTstar RRTstar' --set benchmark.run_count=1"
+                             " --set benchmark.time_limit=0.2 --set 'benchmark.output=" + o + "/bench.log'";
+  auto r = perrt(common + " --set planner.path_bias=0");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("RRTstar has no parameter 'path_bias' (--set); it runs without it"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("cannot run"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(o + "/bench.PERRTstar.log"));
+  EXPECT_TRUE(std::filesystem::exists(o + "/bench.RRTstar.log"));
+
+  r = perrt(common + " --set planner.path_bais=0 --set 'benchmark.output=" + o + "/typo/bench.log'");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("planner.path_bais = '0': no planner of the benchmark declares it (PERRTstar, RRTstar)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(o + "/typo/bench.PERRTstar.log"));  // stopped before any run
+}
+
 }  // namespace
 }  // namespace pe_rrtstar

@@ -49,4 +49,10 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base
 /// the planner rejects (with its range).
 void setPlannerParameters(ompl::base::Planner& planner, const std::vector<IniEntry>& entries);
 
+/// As setPlannerParameters, for one configuration given to several planners: sets the
+/// entries whose key the planner declares and returns the others, in order.
+/// \throws InputError as setPlannerParameters for a value that does not parse or is rejected.
+std::vector<IniEntry> setDeclaredPlannerParameters(ompl::base::Planner& planner,
+                                                   const std::vector<IniEntry>& entries);
+
 }  // namespace pe_rrtstar::ompl_layer
