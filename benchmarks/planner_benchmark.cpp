@@ -5,6 +5,8 @@
 //                 [--params NAME=VALUE[,NAME=VALUE...]]   (PE-RRT*'s planner parameters, by name)
 //                 [--trace 0|1]   (part 1 prints every change of the best cost: ms, cost)
 //                 [--padding M]   (the robot body's safety margin, [robot] padding)
+//                 [--warm-up S]   (part 1: an untimed solve of S s on the same estimator,
+//                                  then clear(), before each run: no estimate is cold)
 //
 // Part 1, PE-RRT* alone, one run per planner seed 1..runs, each `--time` seconds (5 s):
 //   first  = wall time from solve() to the first exact solution (the estimator and
@@ -72,6 +74,7 @@ struct Options {
   std::vector<pe_rrtstar::IniEntry> pe_params;  ///< set on every PE-RRT* by name
   bool trace = false;  ///< part 1 also prints every best-cost change (time, cost)
   double padding = pe_rrtstar::RobotConfig{}.padding;  ///< the body's safety margin (m)
+  double warm_up = 0.0;  ///< > 0: part 1 solves this long untimed first, on the same estimator (s)
 };
 
 // "a=1,b=2" -> planner entries a = 1 and b = 2; exits with a message on an entry without '='.
@@ -96,7 +99,7 @@ Options parseOptions(int argc, char** argv) {
   if (argc % 2 == 0) {
     std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
                  "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N] "
-                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M]\n";
+                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S]\n";
     std::exit(2);
   }
   for (const auto& [key, value] : args) {
@@ -113,10 +116,15 @@ Options parseOptions(int argc, char** argv) {
     else if (key == "--params") o.pe_params = parseParams(value);
     else if (key == "--trace") o.trace = value != "0";
     else if (key == "--padding") o.padding = std::stod(value);
+    else if (key == "--warm-up") o.warm_up = std::stod(value);
     else {
       std::cerr << "bench_planner: unknown option " << key << "\n";
       std::exit(2);
     }
+  }
+  if (!(o.warm_up >= 0.0 && std::isfinite(o.warm_up))) {
+    std::cerr << "bench_planner: --warm-up must be finite and >= 0 s (got " << o.warm_up << ")\n";
+    std::exit(2);
   }
   return o;
 }
@@ -233,6 +241,11 @@ void runAlone(const SceneInputs& in, const Options& o) {
   std::vector<double> first, conv;
   for (unsigned seed = 1; seed <= o.runs; ++seed) {
     const Problem p = makeProblem(in, "PERRTstar", o);
+    if (o.warm_up > 0.0) {  // fills the estimator's caches; the tree and obstacles are forgotten
+      p.planner->solve(o.warm_up);
+      p.planner->clear();
+      p.pdef->clearSolutionPaths();
+    }
     const std::clock_t cpu0 = std::clock();
     const Trace t = runTimed(p, o.time, *p.estimator, o.iterations);
     const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
