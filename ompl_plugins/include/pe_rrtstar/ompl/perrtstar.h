@@ -59,6 +59,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// RRT*'s 0.05 it found the first solution two to three times sooner on the hillside,
   /// the garden and the park, at no cost at 0.5 s (docs/benchmarks.md; 0.3 was no better).
   static constexpr double kDefaultGoalBias = 0.2;
+  /// Default path_bias_radius, metres: about the robot's length. Against 1 m it gave a
+  /// lower cost at 0.5, 1, 2 and 5 s on the hillside and the park and from 1 s on in the
+  /// garden (docs/benchmarks.md; 0.25 m was worse than 0.5 m from 2 s on).
+  static constexpr double kDefaultPathBiasRadius = 0.5;
 
   /// `obstacles` null: setup() takes the validity checker's ObstacleSet if it is a
   /// TerrainValidityChecker, else creates one. \throws InputError if estimator is null.
@@ -83,7 +87,7 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   void setPathBias(double probability);
   double getPathBias() const { return path_bias_; }
   /// Radius, metres, of the disc around the point on the best path that a path-biased
-  /// sample is drawn from, finite and > 0 (default 1 m, about two robot lengths).
+  /// sample is drawn from, finite and > 0 (default kDefaultPathBiasRadius).
   /// \throws InputError otherwise.
   void setPathBiasRadius(double radius);
   double getPathBiasRadius() const { return path_bias_radius_; }
@@ -168,7 +172,7 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   std::shared_ptr<ObstacleSet> obstacles_;
   double inflation_radius_ = 0.25;
   double path_bias_ = 0.5;
-  double path_bias_radius_ = 1.0;
+  double path_bias_radius_ = kDefaultPathBiasRadius;
   std::atomic<std::size_t> pruned_nodes_{0};
   /// The best path's vertices (goal first) for sampleNearBestPath; emptied whenever the
   /// best goal motion or its cost changes, which is whenever the path can have changed.
