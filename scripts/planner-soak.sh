@@ -18,13 +18,16 @@
 #    scene planning test's margin);
 #  - paths with points of tau >= 1 only between those check points (every 5 cm): the
 #    estimate's cm-scale scatter, which no finite check step removes.
-#   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius)
+#   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius,
+#   SOAK_SET space-separated extra `--set section.key=value` overrides, e.g. planner.path_bias_radius=1)
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 perrt="${PERRT:-$root/build/bin/perrt}"
 runs="${1:-200}"
 limit="${2:-0.3}"
 robot_radius="${SOAK_ROBOT_RADIUS:-0.3}"
+extra=()
+for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
@@ -38,7 +41,7 @@ for ((i = 0; i < runs; ++i)); do
   seed=$((i + 1))
   out="$work/run$i"
   "$perrt" plan "$work/$p/scene.cfg" --quiet --set planner.time_limit="$limit" --set planner.seed="$seed" \
-    --set "output.dir=$out" >"$work/log" 2>&1
+    --set "output.dir=$out" "${extra[@]}" >"$work/log" 2>&1
   rc=$?
   if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then
     echo "CRASH: $p seed $seed exit $rc"; tail -5 "$work/log"; crashes=$((crashes + 1)); continue

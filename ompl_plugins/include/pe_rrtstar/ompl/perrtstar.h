@@ -59,10 +59,12 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// RRT*'s 0.05 it found the first solution two to three times sooner on the hillside,
   /// the garden and the park, at no cost at 0.5 s (docs/benchmarks.md; 0.3 was no better).
   static constexpr double kDefaultGoalBias = 0.2;
-  /// Default path_bias_radius, metres: about the robot's length. Against 1 m it gave a
-  /// lower cost at 0.5, 1, 2 and 5 s on the hillside and the park and from 1 s on in the
-  /// garden (docs/benchmarks.md; 0.25 m was worse than 0.5 m from 2 s on).
-  static constexpr double kDefaultPathBiasRadius = 0.5;
+  /// Default path_bias_radius, metres: about two robot lengths. 0.5 m gave cheaper paths
+  /// on the three presets, but three times as many of the soak's paths passed a rock
+  /// lower than h_crit closer than the robot radius (9 of 200 against 3): d/(1−τ) does
+  /// not charge such a rock, and the narrower bias pulls the path nearer it
+  /// (docs/benchmarks.md).
+  static constexpr double kDefaultPathBiasRadius = 1.0;
 
   /// `obstacles` null: setup() takes the validity checker's ObstacleSet if it is a
   /// TerrainValidityChecker, else creates one. \throws InputError if estimator is null.
