@@ -109,19 +109,28 @@ void reseed(std::uint_fast32_t seed) {
   ompl::msg::setLogLevel(level);
 }
 
+// The estimator of `mode` and the problem `perrt plan` builds with it on the scene, the
+// endpoints' terrain unchecked (a baseline's view may reject the goal: it then fails).
+struct SceneProblem {
+  std::shared_ptr<pe_rrtstar::SPlaneEstimator> estimator;
+  pl::TerrainProblem problem;
+};
+SceneProblem sceneProblem(const TestScene& s, pe_rrtstar::EstimatorMode mode) {
+  const auto params = parametersOf(s, mode);
+  const auto map = mode != pe_rrtstar::EstimatorMode::kPro ? s.map : nullptr;
+  auto estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(map, s.scene.trajectory, params);
+  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(s.scene, estimator, map, params);
+  inputs.check_endpoint_terrain = false;
+  return {estimator, pl::makeTerrainProblem(inputs)};
+}
+
 // Plans as `perrt plan` does on the scene's scene.cfg (default robot and planner settings).
 // The planner's random sequence is seeded from the scene's seed, so a run is the same
 // whichever tests ran before it (alone under --gtest_filter, or in the whole suite).
 RunResult plan(const TestScene& s, const std::string& planner_name) {
   reseed(static_cast<std::uint_fast32_t>(kPlannerSeedBase + s.seed));
   const pe_rrtstar::EstimatorMode mode = modeOf(planner_name);
-  const auto params = parametersOf(s, mode);
-  const bool uses_map = mode != pe_rrtstar::EstimatorMode::kPro;
-  auto estimator =
-      std::make_shared<pe_rrtstar::SPlaneEstimator>(uses_map ? s.map : nullptr, s.scene.trajectory, params);
-  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(s.scene, estimator, uses_map ? s.map : nullptr, params);
-  inputs.check_endpoint_terrain = false;  // a baseline's view may reject the goal: it then fails
-  const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
+  const auto [estimator, problem] = sceneProblem(s, mode);
   const ob::ProblemDefinitionPtr& pdef = problem.pdef;
   auto planner = pl::allocatePlanner(planner_name, problem.si, problem.planner_context);
   planner->setProblemDefinition(pdef);
@@ -150,11 +159,7 @@ RunResult plan(const TestScene& s, const std::string& planner_name) {
 // Whether `path` passes PE-RRT*'s state and edge checks (terrain and body) on the scene,
 // with no obstacle known yet (so no inflation disc): can PE-RRT* take a baseline's path?
 bool validUnderPe(const TestScene& s, const std::vector<Eigen::Vector2d>& path) {
-  const auto params = parametersOf(s, pe_rrtstar::EstimatorMode::kPe);
-  auto estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(s.map, s.scene.trajectory, params);
-  pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(s.scene, estimator, s.map, params);
-  inputs.check_endpoint_terrain = false;
-  const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);
+  const pl::TerrainProblem problem = sceneProblem(s, pe_rrtstar::EstimatorMode::kPe).problem;
   ompl::geometric::PathGeometric geometric(problem.si);
   ob::ScopedState<> state(problem.si->getStateSpace());
   for (const Eigen::Vector2d& p : path) {
