@@ -7,16 +7,15 @@
 #    (report.json's path_valid);
 #  - a location the planner's own motion validation judged is an obstacle or has tau >= 1
 #    when re-estimated independently with `perrt estimate`: as TerrainMotionValidator
-#    does, every segment is cut into ceil(length / (plane_radius / 2)) equal steps, its end
-#    is judged where it is and every other check point at the nearest node of the
-#    plane_radius lattice.
+#    does, a segment's end where it is and the node of every cell of the lattice of side
+#    sqrt(2) plane_radius that it crosses.
 # Counts, without failing (issue 6's safety, reported for the record):
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
 #    plus the body check's 0.1 m padding, the strip its padded box sweeps), the vegetation
 #    crossed is above h_crit, or the true slope crossed exceeds s_crit + 5 degrees (the
 #    scene planning test's margin);
-#  - paths with points of tau >= 1 only between those check points (every 5 cm): the
+#  - paths with points of tau >= 1 only between those nodes (every 5 cm): the
 #    estimate's cm-scale scatter, which no finite check step removes.
 #   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius,
 #   SOAK_SET space-separated extra `--set section.key=value` overrides, e.g. planner.path_bias_radius=1)
@@ -62,19 +61,36 @@ pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
 if any(w["tau"] >= 1 for w in r["path"]): print("waypoint-tau>=1"); sys.exit()
-def node(v):  # std::round(v / step) * step: halves away from zero, as C++ rounds
-    return math.copysign(math.floor(abs(v / step) + 0.5), v / step) * step
-def write(name, steps_of, judged=lambda x, y, last: (x, y)):
-    # repr() round-trips the doubles: the estimate at a check point is the planner's own.
+side = step * math.sqrt(2.0)
+def cells(a, b):  # TerrainMotionValidator::cellsCrossed, step for step in the same doubles
+    ua = (a[0] / side + 0.5, a[1] / side + 0.5); ub = (b[0] / side + 0.5, b[1] / side + 0.5)
+    cell = [math.floor(ua[0]), math.floor(ua[1])]; last = [math.floor(ub[0]), math.floor(ub[1])]
+    sign, nxt, delta = [], [], []
+    for ax in (0, 1):
+        du = ub[ax] - ua[ax]
+        sign.append(1 if last[ax] > cell[ax] else -1)
+        boundary = float(cell[ax] + (1 if sign[ax] > 0 else 0))
+        nxt.append((boundary - ua[ax]) / du if du != 0.0 else math.inf)
+        delta.append(abs(1.0 / du) if du != 0.0 else math.inf)
+    out = [(cell[0] * side, cell[1] * side)]
+    for _ in range(abs(last[0] - cell[0]) + abs(last[1] - cell[1])):
+        ax = 1 if cell[0] == last[0] else 0 if cell[1] == last[1] else (0 if nxt[0] <= nxt[1] else 1)
+        cell[ax] += sign[ax]; nxt[ax] += delta[ax]
+        out.append((cell[0] * side, cell[1] * side))
+    return out
+with open(sys.argv[3] + "/q_check.csv", "w") as q:  # repr() round-trips the doubles
+    q.write("x,y\n")
+    for a, b in zip(pts, pts[1:]):
+        for x, y in cells(a, b) + [b]:
+            q.write("%r,%r\n" % (x, y))
+def write(name, steps_of):
     with open(sys.argv[3] + "/" + name, "w") as q:
         q.write("x,y\n")
         for a, b in zip(pts, pts[1:]):
             n = steps_of(math.sqrt((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2))
             for k in range(1, n + 1):
                 t = k / n
-                q.write("%r,%r\n" % judged(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, k == n))
-write("q_check.csv", lambda length: max(1, math.ceil(length / (0.5 * step))),
-      lambda x, y, last: (x, y) if last else (node(x), node(y)))
+                q.write("%r,%r\n" % (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t))
 write("q_dense.csv", lambda length: max(1, math.ceil(length / 0.05)))
 print("check")
 PY

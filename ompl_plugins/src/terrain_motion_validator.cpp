@@ -7,146 +7,219 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
 
-double heading(const ompl::base::State* s1, const ompl::base::State* s2) {
-  const auto* a = s1->as<ompl::base::RealVectorStateSpace::StateType>();
-  const auto* b = s2->as<ompl::base::RealVectorStateSpace::StateType>();
-  return std::atan2(b->values[1] - a->values[1], b->values[0] - a->values[0]);
+Eigen::Vector2d xyOf(const ompl::base::State* state) {
+  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1]};
 }
 
+double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
+
 // Whether valid(i) holds for every i in 1..steps, asked in coarse-to-fine order: `steps`
-// (s2) first, then the points at odd multiples of the largest power-of-two stride, then of
-// half that stride, down to 1. Each point is asked once; an invalid stretch of the segment
-// is met after a few points instead of after all the points before it.
+// first, then the indices at odd multiples of the largest power-of-two stride, then of half
+// that stride, down to 1. Each index is asked once; an invalid stretch of the segment is met
+// after a few checks instead of after all the checks before it.
 template <class Valid>
-bool allValidCoarseToFine(unsigned int steps, const Valid& valid) {
+bool allValidCoarseToFine(std::size_t steps, const Valid& valid) {
   if (!valid(steps)) return false;
-  unsigned int stride = 1;
+  std::size_t stride = 1;
   while (stride <= steps / 2) stride *= 2;
   for (; stride >= 1; stride /= 2)
-    for (unsigned int i = stride; i < steps; i += 2 * stride)
+    for (std::size_t i = stride; i < steps; i += 2 * stride)
       if (!valid(i)) return false;
   return true;
 }
 
 }  // namespace
 
-// Check point i of s1→s2 (at i/steps, i = 1..steps), interpolated into one scratch state
-// that the object owns.
-class TerrainMotionValidator::CheckPoints {
+// The checks of one segment s1→s2, with the scratch state they interpolate into (owned).
+// Quick checks: points i/quick_steps (i = 1..quick_steps), at most resolution/2 apart.
+// Terrain: the node of every lattice cell the segment crosses. Body: the interior points
+// k/body_steps (k = 1..body_steps−1), at most `resolution` apart, each posed on the S-Plane
+// of the cell it lies in. The end, s2, is checked where it is.
+class TerrainMotionValidator::SegmentChecks {
  public:
-  CheckPoints(const ompl::base::SpaceInformation& si, const ompl::base::State* s1, const ompl::base::State* s2,
-              unsigned int steps)
-      : si_(si), s1_(s1), s2_(s2), steps_(steps), probe_(si.allocState()) {}
-  ~CheckPoints() { si_.freeState(probe_); }
-  CheckPoints(const CheckPoints&) = delete;
-  CheckPoints& operator=(const CheckPoints&) = delete;
+  SegmentChecks(const TerrainMotionValidator& v, const ompl::base::State* s1, const ompl::base::State* s2)
+      : v_(v), s1_(s1), s2_(s2), probe_(v.si_->allocState()) {
+    const Eigen::Vector2d a = xyOf(s1), b = xyOf(s2);
+    // OMPL's bounds test passes NaN; a segment between two points of the (finite) bounds
+    // has a finite length and crosses finitely many cells.
+    in_bounds_ = a.allFinite() && b.allFinite() && v.si_->satisfiesBounds(s1) && v.si_->satisfiesBounds(s2);
+    if (!in_bounds_) return;
+    const double length = v.si_->distance(s1, s2);
+    yaw_ = heading(a, b);
+    quick_steps_ = stepsOver(length, 0.5 * v.resolution_);
+    body_steps_ = stepsOver(length, v.resolution_);
+    cells_ = v.cellsCrossed(a, b);
+    // Cell c holds the body points k with its entry ≤ k/body_steps < the next cell's entry.
+    first_body_.resize(cells_.size() + 1);
+    unsigned int k = 1;
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      first_body_[c] = k;
+      const double end = c + 1 < cells_.size() ? cells_[c + 1].entry : std::numeric_limits<double>::infinity();
+      while (k < body_steps_ && static_cast<double>(k) / body_steps_ < end) ++k;
+    }
+    first_body_[cells_.size()] = k;
+  }
+  ~SegmentChecks() { v_.si_->freeState(probe_); }
+  SegmentChecks(const SegmentChecks&) = delete;
+  SegmentChecks& operator=(const SegmentChecks&) = delete;
 
-  unsigned int steps() const { return steps_; }
-  const ompl::base::State* at(unsigned int i) const {
-    si_.getStateSpace()->interpolate(s1_, s2_, static_cast<double>(i) / steps_, probe_);
+  // Both ends finite and within the space's bounds; nothing else is checked otherwise.
+  bool inBounds() const { return in_bounds_; }
+  unsigned int quickSteps() const { return quick_steps_; }
+  std::size_t cells() const { return cells_.size(); }
+  double entryOf(std::size_t c) const { return cells_[c].entry; }
+  double bodyTime(unsigned int k) const { return static_cast<double>(k) / body_steps_; }
+  unsigned int firstBody(std::size_t c) const { return first_body_[c]; }
+
+  // Index of the first quick-check point that fails, or 0 if none.
+  unsigned int firstQuickFailure() const {
+    for (unsigned int i = 1; i <= quick_steps_; ++i)
+      if (!v_.checker_->passesQuickChecks(at(static_cast<double>(i) / quick_steps_))) return i;
+    return 0;
+  }
+  bool endValid() const { return v_.checker_->isValid(s2_, yaw_); }
+  // Cell c's estimate, in `e`, and whether its terrain is traversable.
+  bool terrainValid(std::size_t c, TerrainEstimate& e) const {
+    e = v_.checker_->estimator()->estimate(cells_[c].node.x(), cells_[c].node.y());
+    return e.traversable();
+  }
+  // The body at body point k, posed on the S-Plane of its cell's estimate `e`.
+  bool bodyValid(unsigned int k, const TerrainEstimate& e) const {
+    return v_.checker_->bodyFreeAlongMotion(at(bodyTime(k)), yaw_, e, v_.reach());
+  }
+  // Cell c's terrain and the body at each of its body points.
+  bool cellValid(std::size_t c) const {
+    TerrainEstimate e;
+    if (!terrainValid(c, e)) return false;
+    for (unsigned int k = first_body_[c]; k < first_body_[c + 1]; ++k)
+      if (!bodyValid(k, e)) return false;
+    return true;
+  }
+  const ompl::base::State* at(double t) const {
+    v_.si_->getStateSpace()->interpolate(s1_, s2_, t, probe_);
     return probe_;
   }
 
  private:
-  const ompl::base::SpaceInformation& si_;
+  static unsigned int stepsOver(double length, double spacing) {
+    return std::max(1u, static_cast<unsigned int>(std::ceil(length / spacing)));
+  }
+
+  const TerrainMotionValidator& v_;
   const ompl::base::State* s1_;
   const ompl::base::State* s2_;
-  unsigned int steps_;
   ompl::base::State* probe_;  // owned: freed by the destructor
+  bool in_bounds_ = false;
+  double yaw_ = 0.0;
+  unsigned int quick_steps_ = 1, body_steps_ = 1;
+  std::vector<LatticeCell> cells_;
+  std::vector<unsigned int> first_body_;  // by cell, and one past the last
 };
 
 TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
                                                std::shared_ptr<const TerrainValidityChecker> checker,
                                                double resolution)
-    : ompl::base::MotionValidator(si), checker_(std::move(checker)), resolution_(resolution) {
+    : ompl::base::MotionValidator(si),
+      checker_(std::move(checker)),
+      resolution_(resolution),
+      side_(resolution * std::sqrt(2.0)) {
   if (!checker_) throw InputError("terrain motion validator: the checker is null");
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("terrain motion validator: resolution must be finite and > 0 m (got " +
                      std::to_string(resolution) + ")");
 }
 
-unsigned int TerrainMotionValidator::stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  return std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(s1, s2) / (0.5 * resolution_))));
+// The lattice's cells, walked in the order the segment enters them (Amanatides and Woo):
+// u = p/side + 1/2 has integer part the cell's index, and the segment crosses one cell
+// boundary at a time, |Δi| + |Δj| of them. At a corner both neighbours are visited in turn.
+// Once an axis has reached b's index only the other one steps, so rounding can neither skip
+// b's cell nor walk past it.
+std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCrossed(const Eigen::Vector2d& a,
+                                                                                      const Eigen::Vector2d& b) const {
+  const Eigen::Vector2d ua = a / side_ + Eigen::Vector2d::Constant(0.5), ub = b / side_ + Eigen::Vector2d::Constant(0.5);
+  constexpr double kMaxCells = 1e8;  // per axis and in all: a segment of 21 000 km at 0.15 m
+  if (!(ua.array().abs() < kMaxCells).all() || !(ub.array().abs() < kMaxCells).all() ||
+      !((ub - ua).array().abs().sum() < kMaxCells))
+    throw InputError("terrain motion validator: the segment (" + std::to_string(a.x()) + ", " + std::to_string(a.y()) +
+                     ") to (" + std::to_string(b.x()) + ", " + std::to_string(b.y()) +
+                     ") is not finite or crosses too many lattice cells");
+  std::int64_t cell[2] = {static_cast<std::int64_t>(std::floor(ua.x())), static_cast<std::int64_t>(std::floor(ua.y()))};
+  const std::int64_t last[2] = {static_cast<std::int64_t>(std::floor(ub.x())),
+                                static_cast<std::int64_t>(std::floor(ub.y()))};
+  const Eigen::Vector2d du = ub - ua;
+  std::int64_t step[2];
+  double next[2], delta[2];
+  for (int axis = 0; axis < 2; ++axis) {
+    step[axis] = last[axis] > cell[axis] ? 1 : -1;
+    const double boundary = static_cast<double>(cell[axis] + (step[axis] > 0 ? 1 : 0));
+    next[axis] = du[axis] != 0.0 ? (boundary - ua[axis]) / du[axis] : std::numeric_limits<double>::infinity();
+    delta[axis] = du[axis] != 0.0 ? std::abs(1.0 / du[axis]) : std::numeric_limits<double>::infinity();
+  }
+  const auto node = [&] { return Eigen::Vector2d(cell[0] * side_, cell[1] * side_); };
+  const std::int64_t crossings = std::abs(last[0] - cell[0]) + std::abs(last[1] - cell[1]);
+  std::vector<LatticeCell> cells;
+  cells.reserve(static_cast<std::size_t>(crossings) + 1);
+  cells.push_back({node(), 0.0});
+  for (std::int64_t n = 0; n < crossings; ++n) {
+    const int axis = cell[0] == last[0] ? 1 : cell[1] == last[1] ? 0 : (next[0] <= next[1] ? 0 : 1);
+    const double entry = std::clamp(next[axis], cells.back().entry, 1.0);
+    cell[axis] += step[axis];
+    next[axis] += delta[axis];
+    cells.push_back({node(), entry});
+  }
+  return cells;
 }
 
-// Check points are at most resolution/2 apart, so every point of the segment is within
-// resolution/4 of one or of s1, and a check point is within resolution/√2 of its lattice
-// node: each segment point lies within (1/4 + 1/√2) ≈ 0.96 resolution of s1, s2 or a node
-// whose estimate judged it, inside that estimate's Surf-Plane disc when the resolution is
-// the plane radius. Nodes come out the same for every motion, so the estimator's cache
-// (keyed by location) computes each once.
-Eigen::Vector2d TerrainMotionValidator::latticeNode(const ompl::base::State* state) const {
-  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-  return {std::round(s->values[0] / resolution_) * resolution_, std::round(s->values[1] / resolution_) * resolution_};
+// The first failing check in the order of the segment, as the time of the quick-check
+// point before it: the quick checks over the whole segment first (they need no estimate),
+// then the cells and their body points in order, only before the first point that failed
+// the quick checks, and then the end. The result is the sequential answer, but a segment through
+// a known obstacle's inflation costs no estimate and no body check. Returns a time in
+// [0, 1), or 1 when every check passes.
+double TerrainMotionValidator::lastValidTime(const SegmentChecks& checks) const {
+  if (!checks.inBounds()) return 0.0;
+  const unsigned int quick_bad = checks.firstQuickFailure();
+  const unsigned int quick = checks.quickSteps();
+  const double limit = quick_bad == 0 ? 2.0 : static_cast<double>(quick_bad) / quick;  // 2: past the end
+  // The last quick-check point strictly before time t (0: s1).
+  const double last_passed = static_cast<double>(quick_bad == 0 ? quick : quick_bad - 1);
+  const auto before = [&](double t) { return std::clamp(std::ceil(t * quick) - 1.0, 0.0, last_passed) / quick; };
+  for (std::size_t c = 0; c < checks.cells() && checks.entryOf(c) < limit; ++c) {
+    TerrainEstimate e;
+    if (!checks.terrainValid(c, e)) return before(checks.entryOf(c));
+    for (unsigned int k = checks.firstBody(c); k < checks.firstBody(c + 1) && checks.bodyTime(k) < limit; ++k)
+      if (!checks.bodyValid(k, e)) return before(checks.bodyTime(k));
+  }
+  if (quick_bad != 0) return before(limit);
+  return checks.endValid() ? 1.0 : before(1.0);
 }
 
-// Check point i of `points`: its end (a tree vertex, estimated there already) exactly;
-// the others by their lattice node, the body at every second one (one a resolution apart).
-bool TerrainMotionValidator::validAt(const CheckPoints& points, unsigned int i, double yaw) const {
-  const ompl::base::State* state = points.at(i);
-  if (i == points.steps()) return checker_->isValid(state, yaw);
-  // A check point is within resolution/√2 of its node (half a side in x and in y).
-  return checker_->isValidAlongMotion(state, yaw, latticeNode(state), i % 2 == 0, resolution_ * std::sqrt(0.5));
-}
-
-// Two passes with the same check points: first the checks that need no estimate (bounds,
-// inflation of the known obstacles) over the whole segment, then the full check, in order,
-// only before the first point that failed them. The result is the sequential answer, but a
-// segment through a known obstacle's inflation costs no estimate and no body check.
-unsigned int TerrainMotionValidator::firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2,
-                                                      unsigned int& steps) const {
-  steps = stepsOf(s1, s2);
-  const CheckPoints points(*si_, s1, s2, steps);
-  const unsigned int quick_bad = firstQuickFailure(points);
-  const unsigned int last = quick_bad == 0 ? steps : quick_bad - 1;
-  const double yaw = heading(s1, s2);
-  for (unsigned int i = 1; i <= last; ++i)
-    if (!validAt(points, i, yaw)) return i;
-  return quick_bad;
-}
-
-// The same check points as firstInvalidStep, but only the verdict is wanted: the quick
-// checks over the whole segment, then the full ones coarse to fine. The verdict does not
-// depend on the order (an estimate depends only on its location); the cost does: half the
-// planner's edge checks fail, and a failing edge now usually fails on an early point.
+// The verdict only: the quick checks over the whole segment, then the end, then the cells
+// coarse to fine, each with its body points. The verdict does not depend on the order (an
+// estimate depends only on its location); the cost does: half the planner's edge checks
+// fail, and a failing edge now usually fails on an early cell.
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  const unsigned int steps = stepsOf(s1, s2);
-  const CheckPoints points(*si_, s1, s2, steps);
-  if (firstQuickFailure(points) != 0) return false;
-  const double yaw = heading(s1, s2);
-  return allValidCoarseToFine(steps,
-                              [&](unsigned int i) { return impliedByNeighbour(points, i) || validAt(points, i, yaw); });
-}
-
-// An odd interior check point is judged by its node's terrain alone (no body). If an
-// adjacent interior point with a body check has the same node, that point judges the same
-// estimate, so once the quick checks have passed (they run over every point first) the odd
-// point's verdict adds nothing to the motion's. Most odd points share their node so.
-bool TerrainMotionValidator::impliedByNeighbour(const CheckPoints& points, unsigned int i) const {
-  if (i % 2 == 0 || i >= points.steps()) return false;
-  const Eigen::Vector2d node = latticeNode(points.at(i));
-  return (i > 2 && latticeNode(points.at(i - 1)) == node) ||
-         (i + 1 < points.steps() && latticeNode(points.at(i + 1)) == node);
-}
-
-unsigned int TerrainMotionValidator::firstQuickFailure(const CheckPoints& points) const {
-  for (unsigned int i = 1; i <= points.steps(); ++i)
-    if (!checker_->passesQuickChecks(points.at(i))) return i;
-  return 0;
+  const SegmentChecks checks(*this, s1, s2);
+  if (!checks.inBounds() || checks.firstQuickFailure() != 0 || !checks.endValid()) return false;
+  // Cells 1..n: the last (s2's) first.
+  return allValidCoarseToFine(checks.cells(), [&](std::size_t c) { return checks.cellValid(c - 1); });
 }
 
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                                          std::pair<ompl::base::State*, double>& lastValid) const {
-  unsigned int steps = 0;
-  const unsigned int bad = firstInvalidStep(s1, s2, steps);
-  if (bad == 0) return true;
-  lastValid.second = static_cast<double>(bad - 1) / steps;
-  if (lastValid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+  const SegmentChecks checks(*this, s1, s2);
+  const double t = lastValidTime(checks);
+  if (t >= 1.0) return true;
+  lastValid.second = t;
+  if (lastValid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
   return false;
 }
 

@@ -100,7 +100,12 @@ bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, 
   if (!passesQuickChecks(state) || !terrain_at.allFinite()) return false;
   const TerrainEstimate e = estimator_->estimate(terrain_at.x(), terrain_at.y());
   if (!e.traversable()) return false;
-  return !check_body || !bodyCollidesOnNodePlane(e, xy(state), yaw, reach);
+  return !check_body || bodyFreeAlongMotion(state, yaw, e, reach);
+}
+
+bool TerrainValidityChecker::bodyFreeAlongMotion(const ompl::base::State* state, double yaw,
+                                                 const TerrainEstimate& node, double reach) const {
+  return !bodyCollidesOnNodePlane(node, xy(state), &yaw, 1, reach);
 }
 
 bool TerrainValidityChecker::passesQuickChecks(const ompl::base::State* state) const {
@@ -114,7 +119,9 @@ bool TerrainValidityChecker::checkState(const ompl::base::State* state, const do
   const Eigen::Vector2d p = xy(state);
   if (!p.allFinite()) return false;
   const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
-  return terrainAdmissible(e) && !bodyCollides(e, yaws, count);
+  // Through the rigid-point cache with reach 0: the planner checks a tree vertex again at
+  // every edge that ends there, at the edge's heading.
+  return terrainAdmissible(e) && !bodyCollidesOnNodePlane(e, p, yaws, count, 0.0);
 }
 
 double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
@@ -181,9 +188,9 @@ TerrainValidityChecker::LocalPoints TerrainValidityChecker::rigidPointsNear(cons
 }
 
 bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at,
-                                                     double yaw, double reach) const {
+                                                     const double* yaws, std::size_t count, double reach) const {
   if (!rigid_cache_ || !std::isfinite(reach) || !((at - Eigen::Vector2d(node.x, node.y)).norm() <= reach))
-    return bodyCollides(onSupportAt(node, at), &yaw, 1);
+    return bodyCollides(onSupportAt(node, at), yaws, count);
   if (!checksBody()) return false;
   const LocalPoints near = rigidPointsNear(node, reach);
   if (!near) return false;  // the common case: no estimate is posed, no point filtered
@@ -196,7 +203,7 @@ bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node
     const float dx = local.x() - x, dy = local.y() - y;
     if (dx * dx + dy * dy <= r * r) rigid.push_back(map_->toInput(local));
   }
-  return collidesWith(onSupportAt(node, at), rigid, &yaw, 1);
+  return collidesWith(onSupportAt(node, at), rigid, yaws, count);
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {

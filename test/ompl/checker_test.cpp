@@ -116,6 +116,29 @@ TEST_F(TerrainChecker, MotionValidatorStopsAtTheWall) {
   EXPECT_THROW(ompl_layer::TerrainMotionValidator(scene.si, scene.checker, 0.0), InputError);
 }
 
+// A motion with an end that is not finite or lies outside the bounds is invalid, in both
+// checks: the lattice walk never sees a NaN or a 1e300 (UBSan would see its casts).
+TEST_F(TerrainChecker, MotionValidatorRejectsEndsOutsideTheSpace) {
+  const auto mv = scene.si->getMotionValidator();
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const auto inside = scene.state(4.0, 1.0);
+  ompl::base::ScopedState<> last(scene.si->getStateSpace());
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{nan, 1.0}, {4.0, nan}, {inf, 1.0}, {1e300, 1.0},
+                                                                    {-1e300, -1e300}, {4.0, -0.5}}) {
+    SCOPED_TRACE(std::to_string(x) + ", " + std::to_string(y));
+    const auto outside = scene.state(x, y);
+    for (const bool forward : {true, false}) {
+      const ompl::base::State* s1 = forward ? inside.get() : outside.get();
+      const ompl::base::State* s2 = forward ? outside.get() : inside.get();
+      EXPECT_FALSE(mv->checkMotion(s1, s2));
+      std::pair<ompl::base::State*, double> lv{last.get(), -1.0};
+      EXPECT_FALSE(mv->checkMotion(s1, s2, lv));
+      EXPECT_GE(lv.second, 0.0);
+      EXPECT_LT(lv.second, 1.0);
+    }
+  }
+}
+
 // The analytic terrain, recording every location it is asked about.
 class RecordingTerrain : public test::AnalyticTerrain {
  public:
@@ -142,39 +165,98 @@ class RecordingTerrain : public test::AnalyticTerrain {
   mutable std::size_t requests_ = 0;
 };
 
-// checkMotion skips an odd (terrain-only) check point whose node an adjacent body-checked
-// point judges anyway: along an axis every location is then asked once, about one per two
-// check points; on random segments well under one per check point (each would ask one
-// without the skip). The verdicts are BothMotionChecksGiveTheSameVerdict's.
-TEST(TerrainMotionValidator, AMotionAsksFewerLocationsThanItHasCheckPoints) {
+// A motion asks about its end and the node of each lattice cell it crosses, each once
+// (its body checks reuse their cell's estimate): along an axis one location per
+// √2·resolution, on random segments about half as many as the resolution/2 check points of
+// the quick checks (0.48; about 0.6 on the lattice of side `resolution` before).
+TEST(TerrainMotionValidator, AMotionAsksEachCellItCrossesOnce) {
   const double resolution = 0.15;
   const auto terrain = std::make_shared<RecordingTerrain>();
   const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution};
-  const auto mv = scene.si->getMotionValidator();
+  const auto mv = std::dynamic_pointer_cast<ompl_layer::TerrainMotionValidator>(scene.si->getMotionValidator());
+  ASSERT_NE(mv, nullptr);
   const auto stepsOf = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return static_cast<std::size_t>(std::ceil((b - a).norm() / (0.5 * resolution)));
   };
   ASSERT_TRUE(mv->checkMotion(scene.state(1.0, 1.0).get(), scene.state(4.0, 1.0).get()));
   const std::size_t axis_requests = terrain->takeRequests();
   EXPECT_EQ(axis_requests, terrain->takeAsked().size());
-  EXPECT_LE(axis_requests, stepsOf({1.0, 1.0}, {4.0, 1.0}) / 2 + 2);
+  EXPECT_LE(axis_requests, static_cast<std::size_t>(3.0 / mv->latticeSide()) + 3);
   ompl::RNG rng(9);
   std::size_t requests = 0, points = 0;
   for (int k = 0; k < 100; ++k) {
     const Eigen::Vector2d a(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
     const Eigen::Vector2d b(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
     ASSERT_TRUE(mv->checkMotion(scene.state(a.x(), a.y()).get(), scene.state(b.x(), b.y()).get()));
-    requests += terrain->takeRequests();
+    const std::size_t asked = terrain->takeRequests();
+    EXPECT_EQ(asked, terrain->takeAsked().size()) << "segment " << k;
+    EXPECT_EQ(asked, mv->cellsCrossed(a, b).size() + 1) << "segment " << k;
+    requests += asked;
     points += stepsOf(a, b);
   }
   std::cout << "random motions: " << requests << " estimate requests for " << points << " check points\n";
-  EXPECT_LT(static_cast<double>(requests), 0.8 * static_cast<double>(points));
+  EXPECT_LT(static_cast<double>(requests), 0.55 * static_cast<double>(points));
 }
 
-// Interior check points are judged at nodes of the resolution's lattice, so a motion next
-// to one already checked asks for no new location but its own end and a node or two; and
-// every point of a valid motion lies within (1/4 + 1/√2) resolution of a location judged
-// for it or of its start (a tree vertex). Near the origin and in a UTM-sized frame.
+// cellsCrossed against a dense walk of the segment: the cells are 4-neighbours in a row,
+// from a's to b's, entered at non-decreasing times, and every cell a point of the segment
+// lies in is among them, also through lattice corners and in a UTM-sized frame.
+TEST(TerrainMotionValidator, CellsCrossedAreTheCellsTheSegmentPassesThrough) {
+  const auto terrain = std::make_shared<test::AnalyticTerrain>();
+  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15};
+  const auto mv = std::dynamic_pointer_cast<ompl_layer::TerrainMotionValidator>(scene.si->getMotionValidator());
+  ASSERT_NE(mv, nullptr);
+  const double side = mv->latticeSide();
+  const auto indexOf = [&](const Eigen::Vector2d& p) {
+    return std::make_pair(static_cast<long>(std::floor(p.x() / side + 0.5)), static_cast<long>(std::floor(p.y() / side + 0.5)));
+  };
+  ompl::RNG rng(4);
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments = {
+      {{0.0, 0.0}, {10 * side, 10 * side}},                     // node to node through cell corners
+      {{0.5 * side, 0.5 * side}, {6.5 * side, 3.5 * side}},    // from a corner through corners
+      {{1.0, 1.0}, {1.0, 1.0}},                                 // a point
+      {{2.0, 1.0}, {-3.0, 1.0}},                                // along an axis, backwards
+      {{512000.3, 5403000.7}, {512003.1, 5402998.2}}};          // UTM
+  for (int k = 0; k < 200; ++k)
+    segments.push_back({{rng.uniformReal(-5.0, 5.0), rng.uniformReal(-5.0, 5.0)},
+                        {rng.uniformReal(-5.0, 5.0), rng.uniformReal(-5.0, 5.0)}});
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const auto& [a, b] = segments[k];
+    const auto cells = mv->cellsCrossed(a, b);
+    ASSERT_FALSE(cells.empty()) << "segment " << k;
+    std::set<std::pair<long, long>> listed;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const auto ij = indexOf(cells[c].node);
+      EXPECT_NEAR(cells[c].node.x(), ij.first * side, 1e-9 * std::max(1.0, std::abs(cells[c].node.x())));
+      listed.insert(ij);
+      if (c == 0) continue;
+      const auto prev = indexOf(cells[c - 1].node);
+      EXPECT_EQ(std::abs(ij.first - prev.first) + std::abs(ij.second - prev.second), 1) << "segment " << k;
+      EXPECT_GE(cells[c].entry, cells[c - 1].entry) << "segment " << k;
+      EXPECT_LE(cells[c].entry, 1.0) << "segment " << k;
+    }
+    EXPECT_EQ(indexOf(cells.front().node), indexOf(a)) << "segment " << k;
+    EXPECT_EQ(indexOf(cells.back().node), indexOf(b)) << "segment " << k;
+    EXPECT_EQ(listed.size(), cells.size()) << "segment " << k;  // each cell once
+    for (int i = 0; i <= 4000; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (i / 4000.0);
+      // A point within a nanometre of a cell boundary may be in either cell.
+      const auto ij = indexOf(p);
+      const Eigen::Vector2d off = p / side + Eigen::Vector2d::Constant(0.5);
+      const bool on_boundary = std::abs(off.x() - std::round(off.x())) < 1e-9 || std::abs(off.y() - std::round(off.y())) < 1e-9;
+      if (!on_boundary) EXPECT_EQ(listed.count(ij), 1u) << "segment " << k << " point " << i;
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(mv->cellsCrossed({nan, 0.0}, {1.0, 1.0}), InputError);
+  EXPECT_THROW(mv->cellsCrossed({0.0, 0.0}, {1e300, 1.0}), InputError);
+  EXPECT_THROW(mv->cellsCrossed({-2e7, 0.0}, {2e7, 0.0}), InputError);  // 1.9e8 cells
+}
+
+// The terrain is judged at nodes of the lattice of side √2·resolution, so a motion next to
+// one already checked asks for no new location but its own end and a node or two; and
+// every point of a valid motion lies within one resolution (a cell's half-diagonal) of a
+// node judged for it. Near the origin and in a UTM-sized frame.
 TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
   const double resolution = 0.15;
   for (const Eigen::Vector2d& origin : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(512000.3, 5403000.7)}) {
@@ -197,8 +279,9 @@ TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
       if (first.count(q) == 0) fresh.push_back(q);
     for (const auto& [x, y] : second) {
       if (std::make_pair(x, y) == end_xy) continue;  // its end is judged where it is
-      EXPECT_NEAR(x / resolution, std::round(x / resolution), 1e-6) << x << ", " << y;
-      EXPECT_NEAR(y / resolution, std::round(y / resolution), 1e-6) << x << ", " << y;
+      const double side = std::sqrt(2.0) * resolution;
+      EXPECT_NEAR(x / side, std::round(x / side), 1e-6) << x << ", " << y;
+      EXPECT_NEAR(y / side, std::round(y / side), 1e-6) << x << ", " << y;
     }
     std::cout << "a motion beside one checked before: " << fresh.size() << " of its " << second.size()
               << " locations new\n";
@@ -211,8 +294,7 @@ TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
       const auto s1 = at(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
       const auto s2 = at(rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 5.5));
       ASSERT_TRUE(mv->checkMotion(s1.get(), s2.get())) << "segment " << k;
-      auto asked = terrain->takeAsked();
-      asked.insert({s1[0], s1[1]});  // a tree vertex, judged where it is when it joined the tree
+      const auto asked = terrain->takeAsked();
       const Eigen::Vector2d p1(s1[0], s1[1]), p2(s2[0], s2[1]);
       double worst = 0.0;
       for (int i = 0; i <= 2000; ++i) {
@@ -221,7 +303,8 @@ TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
         for (const auto& [x, y] : asked) nearest = std::min(nearest, (p - Eigen::Vector2d(x, y)).norm());
         worst = std::max(worst, nearest);
       }
-      EXPECT_LT(worst, 0.96 * resolution) << "segment " << k;  // the bound: (1/4 + 1/√2) resolution
+      EXPECT_LE(worst, resolution * (1.0 + 1e-9)) << "segment " << k;  // the bound: a cell's half-diagonal
+      EXPECT_GT(worst, 0.5 * resolution) << "segment " << k;  // the lattice is that coarse
     }
   }
 }
@@ -368,10 +451,10 @@ TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
   EXPECT_TRUE(checker.isValid(s.get(), side_on));
 }
 
-// The rigid-point cache behind isValidAlongMotion changes no verdict. Around a trunk and a
-// low rock on ground tilted in x and y, a checker with the cache and one without answer
-// the same for states within `reach` of their lattice node (each asked twice: the cache
-// filled, then hit) and beyond it (not cached). The slope is gentle: on a steep one the
+// The rigid-point cache changes no verdict. Around a trunk and a low rock on ground tilted
+// in x and y, a checker with the cache and one without answer the same for states within
+// `reach` of their lattice node (each asked twice: the cache filled, then hit), beyond it
+// (not cached), and for the states on their own estimates at one heading and at all. The slope is gentle: on a steep one the
 // footprint's allowance for the box's lean covers for a fetch radius without `reach`
 // (which fails this test here: 40 disagreements).
 TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
@@ -381,7 +464,7 @@ TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
   const TerrainValidityChecker cached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), {}, scene.map);
   const TerrainValidityChecker uncached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), uncached_body,
                                         scene.map);
-  const double r = 0.15, reach = r * std::sqrt(0.5);
+  const double r = 0.15, reach = r;  // TerrainMotionValidator's: a cell's half-diagonal
   ompl::RNG rng(11);
   ompl::base::ScopedState<> s(scene.si->getStateSpace());
   int valid = 0, invalid = 0, disagreements = 0;
@@ -396,8 +479,14 @@ TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
     const Eigen::Vector2d node(s[0] + rng.uniformReal(-spread, spread), s[1] + rng.uniformReal(-spread, spread));
     const double yaw = rng.uniformReal(-3.14159, 3.14159);
     const bool expected = uncached.isValidAlongMotion(s.get(), yaw, node, true, reach);
-    for (int ask = 0; ask < 2; ++ask) disagreements += cached.isValidAlongMotion(s.get(), yaw, node, true, reach) != expected;
+    const bool at_yaw = uncached.isValid(s.get(), yaw), alone = uncached.isValid(s.get());
+    for (int ask = 0; ask < 2; ++ask) {
+      disagreements += cached.isValidAlongMotion(s.get(), yaw, node, true, reach) != expected;
+      disagreements += cached.isValid(s.get(), yaw) != at_yaw;
+      disagreements += cached.isValid(s.get()) != alone;
+    }
     (expected ? valid : invalid) += 1;
+    (alone ? valid : invalid) += 1;
   }
   EXPECT_EQ(disagreements, 0);
   EXPECT_GT(valid, 500);
@@ -443,7 +532,7 @@ TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {
       out.push_back(checker->isValid(s.get()) ? 1 : 0);
       // Through the rigid-point cache, which both threads fill and read.
       const Eigen::Vector2d node(std::round(q.x() / 0.15) * 0.15, std::round(q.y() / 0.15) * 0.15);
-      out.push_back(checker->isValidAlongMotion(s.get(), q.x(), node, true, 0.15 * std::sqrt(0.5)) ? 1 : 0);
+      out.push_back(checker->isValidAlongMotion(s.get(), q.x(), node, true, 0.15) ? 1 : 0);
     }
   };
   std::vector<char> serial, a, b;

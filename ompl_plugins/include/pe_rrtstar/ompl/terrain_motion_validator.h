@@ -10,52 +10,63 @@
 
 #include <memory>
 #include <utility>
+#include <vector>
 
 namespace pe_rrtstar::ompl_layer {
 
-/// MotionValidator for the 2D (x, y) space: checks the straight segment s1→s2 at points at
-/// most `resolution`/2 metres apart, s2 included, s1 assumed valid as OMPL's contract says.
-/// s2 is checked exactly (TerrainValidityChecker::isValid(state, yaw), the body heading
-/// along the motion). An interior point's terrain is judged by the estimate at the nearest
-/// node of a square lattice of side `resolution`, and at every second point the body is
-/// posed at the point itself, on that estimate's S-Plane extended to it
-/// (TerrainValidityChecker::isValidAlongMotion). Tie the resolution to the Surf-Plane
-/// radius: every point of the segment then lies inside the plane disc of s1, s2 or a node
-/// that judged it, and motions through the same ground share the nodes' cached estimates
-/// instead of each estimating new points. The estimate-free checks
-/// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run over the whole segment
-/// first, so a segment through a known obstacle's inflation costs no estimate. Thread-safe;
-/// it does not update OMPL's valid/invalid motion counters (they are unsynchronised).
+/// MotionValidator for the 2D (x, y) space: checks the straight segment s1→s2, s1 assumed
+/// valid as OMPL's contract says (but a segment with an end not finite or outside the
+/// space's bounds is invalid). s2 is checked exactly (TerrainValidityChecker::isValid(
+/// state, yaw), the body heading along the motion). The terrain along the segment is judged
+/// by the estimates at the nodes of a square lattice of side √2·`resolution`, one for every
+/// lattice cell the segment crosses (each cell the points nearest its node). With the
+/// resolution the Surf-Plane radius r, every cell lies inside its node's plane disc (its
+/// corners are r from the node), so every point of the segment is inside the disc of a
+/// node that judged it; and motions through the same ground share the nodes' cached
+/// estimates instead of each estimating new points. The body is posed at points at most
+/// `resolution` apart, each on the S-Plane of the cell it lies in, extended to the point
+/// (TerrainValidityChecker::bodyFreeAlongMotion). The estimate-free checks
+/// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run first at points at
+/// most `resolution`/2 apart, so a segment through a known obstacle's inflation costs no
+/// estimate. Thread-safe; it does not update OMPL's valid/invalid motion counters (they
+/// are unsynchronised).
 class TerrainMotionValidator : public ompl::base::MotionValidator {
  public:
-  /// \throws InputError if checker is null or resolution is not finite and > 0.
+  /// \throws InputError if checker is null or resolution (metres) is not finite and > 0.
   TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
                          std::shared_ptr<const TerrainValidityChecker> checker, double resolution = 0.15);
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
-  /// On failure, lastValid gets the last valid state (if non-null) and the time in [0, 1).
+  /// On failure, lastValid gets the last quick-check point before the first failing check
+  /// (if lastValid.first is non-null) and its time in [0, 1).
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
   double resolution() const { return resolution_; }
+  /// Side of the terrain lattice, √2·resolution metres; node (i, j) is at (i·side, j·side).
+  double latticeSide() const { return side_; }
+
+  /// A lattice cell a segment crosses: its node (input frame, metres) and the segment's
+  /// parameter in [0, 1] where it enters the cell (0 for the first).
+  struct LatticeCell {
+    Eigen::Vector2d node;
+    double entry;
+  };
+  /// The cells the segment a→b crosses, in order, a's first and b's last.
+  /// \throws InputError if a or b is not finite or the segment crosses more than 10⁸ cells.
+  std::vector<LatticeCell> cellsCrossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
  private:
-  /// Number of check points of s1→s2: ceil(length / (resolution / 2)), at least 1.
-  unsigned int stepsOf(const ompl::base::State* s1, const ompl::base::State* s2) const;
-  /// The node of the square lattice of side `resolution` (input frame) nearest to state.
-  Eigen::Vector2d latticeNode(const ompl::base::State* state) const;
-  class CheckPoints;
-  bool validAt(const CheckPoints& points, unsigned int i, double yaw) const;
-  /// Whether check point i's verdict follows from an adjacent point's (checkMotion only:
-  /// the verdict is the same, the first failing point may not be).
-  bool impliedByNeighbour(const CheckPoints& points, unsigned int i) const;
-  /// Index of the first check point failing the estimate-free checks, or 0 if none.
-  unsigned int firstQuickFailure(const CheckPoints& points) const;
-  /// Index of the first invalid check point in 1..n (n = number of steps), or 0 if none.
-  unsigned int firstInvalidStep(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int& steps) const;
+  class SegmentChecks;
+  /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.
+  double reach() const { return resolution_; }
+  /// The time of the last quick-check point before the first failing check, in order; 1
+  /// when every check passes.
+  double lastValidTime(const SegmentChecks& checks) const;
 
   std::shared_ptr<const TerrainValidityChecker> checker_;
   double resolution_;
+  double side_;
 };
 
 }  // namespace pe_rrtstar::ompl_layer

@@ -35,7 +35,7 @@ struct RobotBodyOptions {
   double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
-  /// Lattice nodes whose nearby rigid points TerrainValidityChecker::isValidAlongMotion
+  /// Lattice nodes and checked states whose nearby rigid points TerrainValidityChecker
   /// keeps (an empty set, the common case, costs one entry of about 0.1 KiB); 0 disables
   /// that cache. Verdicts do not depend on it.
   std::size_t rigid_cache_capacity = 1u << 17;
@@ -92,6 +92,12 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// `reach` from `terrain_at` is checked without the cache.
   bool isValidAlongMotion(const ompl::base::State* state, double yaw, const Eigen::Vector2d& terrain_at,
                           bool check_body, double reach) const;
+  /// The body check of isValidAlongMotion alone, on the S-Plane of `node`, the estimate of
+  /// the lattice node that judges the state's terrain: true when the body at the state,
+  /// heading `yaw`, hits no rigid point. For a caller that has judged the node's terrain
+  /// and passed the quick checks itself.
+  bool bodyFreeAlongMotion(const ompl::base::State* state, double yaw, const TerrainEstimate& node,
+                           double reach) const;
   double clearance(const ompl::base::State* state) const override;
 
   /// The checks that need no estimate: bounds, finite coordinates, inflation. False means
@@ -117,10 +123,11 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// Whether the body is checked at all: enabled, with a non-empty map.
   bool checksBody() const { return body_.enabled && map_ && !map_->empty(); }
   bool bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const;
-  /// Whether the body at `at`, heading `yaw`, on the S-Plane of `node` hits a rigid point,
-  /// through the cache when `at` is within `reach` of the node.
-  bool bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at, double yaw,
-                               double reach) const;
+  /// Whether the body at `at`, at one of `yaws`, on the S-Plane of `node` hits a rigid
+  /// point, through the cache when `at` is within `reach` of the node (a state checked on
+  /// its own estimate: reach 0).
+  bool bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at, const double* yaws,
+                               std::size_t count, double reach) const;
   /// Whether the body posed on e's S-Plane at one of `yaws` hits one of `rigid` (input frame).
   bool collidesWith(const TerrainEstimate& e, const std::vector<Eigen::Vector3d>& rigid, const double* yaws,
                     std::size_t count) const;
