@@ -7,6 +7,7 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/report/path_ply.h"
 #include "pe_rrtstar/report/plan_picture.h"
 #include "pe_rrtstar/scene/scene.h"
@@ -144,11 +145,9 @@ pe_rrtstar::PlanPicture picture(const pe_rrtstar::PlanConfig& c, const PlanningP
   for (unsigned i = 0; i < data.numVertices(); ++i) {
     std::vector<unsigned> out;
     data.getEdges(i, out);
-    const auto* a = data.getVertex(i).getState()->as<ompl::base::RealVectorStateSpace::StateType>();
-    for (unsigned j : out) {
-      const auto* s = data.getVertex(j).getState()->as<ompl::base::RealVectorStateSpace::StateType>();
-      pic.tree_edges.push_back({{a->values[0], a->values[1]}, {s->values[0], s->values[1]}});
-    }
+    const Eigen::Vector2d a = pe_rrtstar::ompl_layer::positionOf(data.getVertex(i).getState());
+    for (unsigned j : out)
+      pic.tree_edges.push_back({a, pe_rrtstar::ompl_layer::positionOf(data.getVertex(j).getState())});
   }
   for (const auto& e : path) pic.path.push_back({{e.x, e.y}, std::clamp(e.traversability, 0.0, 0.999)});
   pic.start = c.problem.start;

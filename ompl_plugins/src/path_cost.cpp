@@ -1,6 +1,6 @@
 #include "pe_rrtstar/ompl/path_cost.h"
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include "pe_rrtstar/ompl/planar_state_space.h"
 
 #include <cmath>
 #include <limits>
@@ -24,10 +24,7 @@ double recomputePathCost(const TerrainEstimator& estimator, const std::vector<Ei
 std::vector<Eigen::Vector2d> waypoints(const ompl::geometric::PathGeometric& path) {
   std::vector<Eigen::Vector2d> out;
   out.reserve(path.getStateCount());
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    const auto* s = path.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>();
-    out.emplace_back(s->values[0], s->values[1]);
-  }
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(positionOf(path.getState(i)));
   return out;
 }
 

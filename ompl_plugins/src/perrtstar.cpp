@@ -2,6 +2,7 @@
 
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/geometry.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -17,11 +18,6 @@
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
-
-Eigen::Vector2d xy(const ompl::base::State* state) {
-  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1]};
-}
 
 void setXY(ompl::base::State* state, const Eigen::Vector2d& p) {
   auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
@@ -206,7 +202,7 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
 
 bool PERRTstar::sampleNearBestPath(ompl::base::State* state) {
   if (best_path_.empty())
-    for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) best_path_.push_back(xy(m->state));
+    for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) best_path_.push_back(positionOf(m->state));
   std::vector<double> offset(2);
   rng_.uniformInBall(path_bias_radius_, offset);
   setXY(state, pointAlongPolyline(best_path_, rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
@@ -250,7 +246,7 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
 }
 
 void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) {
-  const Eigen::Vector2d p = xy(candidate);
+  const Eigen::Vector2d p = positionOf(candidate);
   const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
   if (!e.has_surface) return;
   if (e.obstacle) {  // ObsCheck
@@ -405,8 +401,8 @@ std::vector<PERRTstar::Motion*> PERRTstar::motionsThroughInflation(const Eigen::
   std::vector<Motion*> hit;
   for (Motion* m : near) {
     if (isStartMotion(m) || m->parent == nullptr) continue;
-    const Eigen::Vector2d from = xy(m->parent->state);
-    const Eigen::Vector2d to = xy(m->state);
+    const Eigen::Vector2d from = positionOf(m->parent->state);
+    const Eigen::Vector2d to = positionOf(m->state);
     // No pruning moves a start out of the disc, so its edges are judged by their end only.
     const bool from_inside_start = isStartMotion(m->parent) && (from - centre).norm() <= inflation_radius_;
     const double distance = from_inside_start ? (to - centre).norm() : distanceToSegment(centre, from, to);

@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/terrain_motion_validator.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -13,11 +14,6 @@
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
-
-Eigen::Vector2d xyOf(const ompl::base::State* state) {
-  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1]};
-}
 
 double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
 
@@ -47,7 +43,7 @@ class TerrainMotionValidator::SegmentChecks {
  public:
   SegmentChecks(const TerrainMotionValidator& v, const ompl::base::State* s1, const ompl::base::State* s2)
       : v_(v), s1_(s1), s2_(s2), probe_(v.si_->allocState()) {
-    const Eigen::Vector2d a = xyOf(s1), b = xyOf(s2);
+    const Eigen::Vector2d a = positionOf(s1), b = positionOf(s2);
     // OMPL's bounds test passes NaN; a segment between two points of the (finite) bounds
     // has a finite length and crosses finitely many cells.
     in_bounds_ = a.allFinite() && b.allFinite() && v.si_->satisfiesBounds(s1) && v.si_->satisfiesBounds(s2);

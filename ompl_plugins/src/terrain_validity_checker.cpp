@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/plane/orientation.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -23,11 +24,6 @@ namespace {
 void requirePositive(const char* field, double value) {
   if (!(value > 0.0) || !std::isfinite(value))
     throw InputError(std::string("robot body: ") + field + " must be finite and > 0 (got " + std::to_string(value) + ")");
-}
-
-Eigen::Vector2d xy(const ompl::base::State* state) {
-  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1]};
 }
 
 Eigen::Vector3d supportNormal(const TerrainEstimate& e) {
@@ -105,18 +101,18 @@ bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, 
 
 bool TerrainValidityChecker::bodyFreeAlongMotion(const ompl::base::State* state, double yaw,
                                                  const TerrainEstimate& node, double reach) const {
-  return !bodyCollidesOnNodePlane(node, xy(state), &yaw, 1, reach);
+  return !bodyCollidesOnNodePlane(node, positionOf(state), &yaw, 1, reach);
 }
 
 bool TerrainValidityChecker::passesQuickChecks(const ompl::base::State* state) const {
   if (!si_->satisfiesBounds(state)) return false;
-  const Eigen::Vector2d p = xy(state);
+  const Eigen::Vector2d p = positionOf(state);
   return p.allFinite() && !obstacles_->inInflation(p.x(), p.y());
 }
 
 bool TerrainValidityChecker::checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const {
   if (!si_->satisfiesBounds(state)) return false;
-  const Eigen::Vector2d p = xy(state);
+  const Eigen::Vector2d p = positionOf(state);
   if (!p.allFinite()) return false;
   const TerrainEstimate e = estimator_->estimate(p.x(), p.y());
   // Through the rigid-point cache with reach 0: the planner checks a tree vertex again at
@@ -125,7 +121,7 @@ bool TerrainValidityChecker::checkState(const ompl::base::State* state, const do
 }
 
 double TerrainValidityChecker::clearance(const ompl::base::State* state) const {
-  const Eigen::Vector2d p = xy(state);
+  const Eigen::Vector2d p = positionOf(state);
   const double d = obstacles_->nearestDistance(p.x(), p.y());
   return std::isfinite(d) ? d : kNoObstacleClearance;
 }

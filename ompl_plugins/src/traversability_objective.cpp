@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/traversability_objective.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/samplers/informed/PathLengthDirectInfSampler.h>
@@ -10,14 +11,6 @@
 #include <utility>
 
 namespace pe_rrtstar::ompl_layer {
-namespace {
-
-Eigen::Vector2d xy(const ompl::base::State* state) {
-  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1]};
-}
-
-}  // namespace
 
 TraversabilityObjective::TraversabilityObjective(const ompl::base::SpaceInformationPtr& si,
                                                  std::shared_ptr<const TerrainEstimator> estimator)
@@ -31,7 +24,7 @@ ompl::base::Cost TraversabilityObjective::stateCost(const ompl::base::State* /*s
 
 TraversabilityObjective::Support TraversabilityObjective::support(const ompl::base::State* s) const {
   Support out;
-  out.xy = xy(s);
+  out.xy = positionOf(s);
   const TerrainEstimate e = estimator_->estimate(out.xy.x(), out.xy.y());
   out.z = e.support.z;
   out.has_surface = e.has_surface;
@@ -55,7 +48,7 @@ ompl::base::Cost TraversabilityObjective::motionCost(const Support& from, const 
 
 ompl::base::Cost TraversabilityObjective::motionCostHeuristic(const ompl::base::State* s1,
                                                               const ompl::base::State* s2) const {
-  return ompl::base::Cost((xy(s2) - xy(s1)).norm());
+  return ompl::base::Cost((positionOf(s2) - positionOf(s1)).norm());
 }
 
 ompl::base::InformedSamplerPtr TraversabilityObjective::allocInformedStateSampler(

@@ -6,6 +6,8 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <Eigen/Core>
+
 #include <memory>
 
 namespace pe_rrtstar::ompl_layer {
@@ -21,5 +23,11 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const Poi
 /// \throws InputError if a corner is not finite or the box has no area.
 std::shared_ptr<ompl::base::RealVectorStateSpace> makePlanarStateSpace(const Eigen::Vector2d& lower,
                                                                        const Eigen::Vector2d& upper);
+
+/// The position (x, y) of a state of a planar space, metres, input frame.
+inline Eigen::Vector2d positionOf(const ompl::base::State* state) {
+  const auto* s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1]};
+}
 
 }  // namespace pe_rrtstar::ompl_layer
