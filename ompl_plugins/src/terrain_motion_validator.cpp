@@ -59,7 +59,7 @@ class TerrainMotionValidator::SegmentChecks {
     for (std::size_t c = 0; c < cells_.size(); ++c) {
       first_body_[c] = k;
       const double end = c + 1 < cells_.size() ? cells_[c + 1].entry : std::numeric_limits<double>::infinity();
-      while (k < body_steps_ && static_cast<double>(k) / body_steps_ < end) ++k;
+      while (k < body_steps_ && bodyTime(k) < end) ++k;
     }
     first_body_[cells_.size()] = k;
   }
@@ -72,8 +72,6 @@ class TerrainMotionValidator::SegmentChecks {
   unsigned int quickSteps() const { return quick_steps_; }
   std::size_t cells() const { return cells_.size(); }
   double entryOf(std::size_t c) const { return cells_[c].entry; }
-  double bodyTime(unsigned int k) const { return static_cast<double>(k) / body_steps_; }
-  unsigned int firstBody(std::size_t c) const { return first_body_[c]; }
 
   // Index of the first quick-check point that fails, or 0 if none.
   unsigned int firstQuickFailure() const {
@@ -82,29 +80,25 @@ class TerrainMotionValidator::SegmentChecks {
     return 0;
   }
   bool endValid() const { return v_.checker_->isValid(s2_, yaw_); }
-  // Cell c's estimate, in `e`, and whether its terrain is traversable.
-  bool terrainValid(std::size_t c, TerrainEstimate& e) const {
-    e = v_.checker_->estimator()->estimate(cells_[c].node.x(), cells_[c].node.y());
-    return e.traversable();
+  // The time of cell c's first failing check: its terrain (at the cell's entry), then the
+  // body at each of its body points before `limit`, posed on the cell's S-Plane; infinity
+  // if none fails.
+  double firstFailure(std::size_t c, double limit = std::numeric_limits<double>::infinity()) const {
+    const Eigen::Vector2d& node = cells_[c].node;
+    const TerrainEstimate e = v_.checker_->estimator()->estimate(node.x(), node.y());
+    if (!e.traversable()) return cells_[c].entry;
+    for (unsigned int k = first_body_[c]; k < first_body_[c + 1] && bodyTime(k) < limit; ++k)
+      if (!v_.checker_->bodyFreeAlongMotion(at(bodyTime(k)), yaw_, e, v_.reach())) return bodyTime(k);
+    return std::numeric_limits<double>::infinity();
   }
-  // The body at body point k, posed on the S-Plane of its cell's estimate `e`.
-  bool bodyValid(unsigned int k, const TerrainEstimate& e) const {
-    return v_.checker_->bodyFreeAlongMotion(at(bodyTime(k)), yaw_, e, v_.reach());
-  }
-  // Cell c's terrain and the body at each of its body points.
-  bool cellValid(std::size_t c) const {
-    TerrainEstimate e;
-    if (!terrainValid(c, e)) return false;
-    for (unsigned int k = first_body_[c]; k < first_body_[c + 1]; ++k)
-      if (!bodyValid(k, e)) return false;
-    return true;
-  }
+  bool cellValid(std::size_t c) const { return std::isinf(firstFailure(c)); }
+
+ private:
+  double bodyTime(unsigned int k) const { return static_cast<double>(k) / body_steps_; }
   const ompl::base::State* at(double t) const {
     v_.si_->getStateSpace()->interpolate(s1_, s2_, t, probe_);
     return probe_;
   }
-
- private:
   static unsigned int stepsOver(double length, double spacing) {
     return std::max(1u, static_cast<unsigned int>(std::ceil(length / spacing)));
   }
@@ -189,10 +183,8 @@ double TerrainMotionValidator::lastValidTime(const SegmentChecks& checks) const 
   const double last_passed = static_cast<double>(quick_bad == 0 ? quick : quick_bad - 1);
   const auto before = [&](double t) { return std::clamp(std::ceil(t * quick) - 1.0, 0.0, last_passed) / quick; };
   for (std::size_t c = 0; c < checks.cells() && checks.entryOf(c) < limit; ++c) {
-    TerrainEstimate e;
-    if (!checks.terrainValid(c, e)) return before(checks.entryOf(c));
-    for (unsigned int k = checks.firstBody(c); k < checks.firstBody(c + 1) && checks.bodyTime(k) < limit; ++k)
-      if (!checks.bodyValid(k, e)) return before(checks.bodyTime(k));
+    const double failed = checks.firstFailure(c, limit);
+    if (!std::isinf(failed)) return before(failed);
   }
   if (quick_bad != 0) return before(limit);
   return checks.endValid() ? 1.0 : before(1.0);
