@@ -78,20 +78,17 @@ def cells(a, b):  # TerrainMotionValidator::cellsCrossed, step for step in the s
         cell[ax] += sign[ax]; nxt[ax] += delta[ax]
         out.append((cell[0] * side, cell[1] * side))
     return out
-with open(sys.argv[3] + "/q_check.csv", "w") as q:  # repr() round-trips the doubles
-    q.write("x,y\n")
-    for a, b in zip(pts, pts[1:]):
-        for x, y in cells(a, b) + [b]:
-            q.write("%r,%r\n" % (x, y))
-def write(name, steps_of):
+def write(name, judged):  # judged(a, b): the locations asked for segment a -> b
     with open(sys.argv[3] + "/" + name, "w") as q:
         q.write("x,y\n")
         for a, b in zip(pts, pts[1:]):
-            n = steps_of(math.sqrt((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2))
-            for k in range(1, n + 1):
-                t = k / n
-                q.write("%r,%r\n" % (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t))
-write("q_dense.csv", lambda length: max(1, math.ceil(length / 0.05)))
+            for x, y in judged(a, b):
+                q.write("%r,%r\n" % (x, y))  # repr() round-trips the doubles
+def dense(a, b):  # every 5 cm, the end included
+    n = max(1, math.ceil(math.sqrt((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) / 0.05))
+    return [(a[0] + (b[0] - a[0]) * (k / n), a[1] + (b[1] - a[1]) * (k / n)) for k in range(1, n + 1)]
+write("q_check.csv", lambda a, b: cells(a, b) + [b])
+write("q_dense.csv", dense)
 print("check")
 PY
 )
