@@ -178,7 +178,8 @@ double TerrainMotionValidator::lastValidTime(const SegmentChecks& checks) const 
   if (!checks.inBounds()) return 0.0;
   const unsigned int quick_bad = checks.firstQuickFailure();
   const unsigned int quick = checks.quickSteps();
-  const double limit = quick_bad == 0 ? 2.0 : static_cast<double>(quick_bad) / quick;  // 2: past the end
+  const double limit =
+      quick_bad == 0 ? std::numeric_limits<double>::infinity() : static_cast<double>(quick_bad) / quick;
   // The last quick-check point strictly before time t (0: s1).
   const double last_passed = static_cast<double>(quick_bad == 0 ? quick : quick_bad - 1);
   const auto before = [&](double t) { return std::clamp(std::ceil(t * quick) - 1.0, 0.0, last_passed) / quick; };
