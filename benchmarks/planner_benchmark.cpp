@@ -13,7 +13,10 @@
 //            problem are built before the clock starts, as in `perrt plan`; the estimate
 //            cache starts empty in every run);
 //   conv   = wall time until the best cost first came within 2% of that run's cost at the
-//            end of the run.
+//            end of the run;
+//   dense  = the returned path's d/(1−τ) with its edges cut into pieces of at most
+//            kDenseStep: the edge cost reads τ at the child only, so a long edge does not
+//            pay for the terrain it crosses; this is the cost of the same route if it did.
 // Part 2, PE-RRT* vs RRT*+PrevMap side by side, each for `--compare-time` seconds (5 s)
 // per seed:
 //   first  = time to the first exact solution (PrevMap's includes its grid build, as the
@@ -59,6 +62,7 @@ namespace ob = ompl::base;
 namespace pl = pe_rrtstar::ompl_layer;
 using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDenseStep = 0.05;  ///< metres: finer than the edge checks' lattice
 
 struct Options {
   std::string preset = "hillside";
@@ -180,6 +184,7 @@ double bestCostOf(const ob::Planner& planner) {
 struct Trace {
   std::vector<std::pair<double, double>> points;
   double cost = kNaN;  ///< of the returned path, recomputed with the pe estimator
+  double dense_cost = kNaN;  ///< the same with the path's edges cut at kDenseStep
   bool exact = false;
 
   double firstSolution() const { return points.empty() ? kNaN : points.front().first; }
@@ -191,6 +196,17 @@ struct Trace {
     return kNaN;
   }
 };
+
+// The path's waypoints with points inserted so that no piece is longer than `step`.
+std::vector<Eigen::Vector2d> densified(const std::vector<Eigen::Vector2d>& path, double step) {
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).norm() / step)));
+    for (int k = 0; k < pieces; ++k) out.push_back(path[i] + (path[i + 1] - path[i]) * (double(k) / pieces));
+  }
+  if (!path.empty()) out.push_back(path.back());
+  return out;
+}
 
 unsigned iterationsOf(const ob::Planner& planner) {
   const auto& props = planner.getPlannerProgressProperties();
@@ -217,6 +233,7 @@ Trace runTimed(const Problem& p, double seconds, const pe_rrtstar::TerrainEstima
   if (const auto path = p.pdef->getSolutionPath()) {
     const auto& geometric = static_cast<const ompl::geometric::PathGeometric&>(*path);
     trace.cost = pl::recomputePathCost(pe_estimator, geometric);
+    trace.dense_cost = pl::recomputePathCost(pe_estimator, densified(pl::waypoints(geometric), kDenseStep));
   }
   return trace;
 }
@@ -237,8 +254,8 @@ std::string ms(double seconds) {
 }
 
 void runAlone(const SceneInputs& in, const Options& o) {
-  std::cout << "PE-RRT* alone, " << o.time << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations\n";
-  std::vector<double> first, conv;
+  std::cout << "PE-RRT* alone, " << o.time << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations  cpu  dense\n";
+  std::vector<double> first, conv, dense;
   for (unsigned seed = 1; seed <= o.runs; ++seed) {
     const Problem p = makeProblem(in, "PERRTstar", o);
     if (o.warm_up > 0.0) {  // fills the estimator's caches; the tree and obstacles are forgotten
@@ -253,7 +270,9 @@ void runAlone(const SceneInputs& in, const Options& o) {
     conv.push_back(t.timeToWithin(t.finalCost(), 1.02));
     std::cout << "  " << std::setw(4) << seed << " " << std::setw(6) << ms(first.back()) << " " << std::setw(6)
               << ms(conv.back()) << "  " << std::setw(8) << std::setprecision(4) << t.finalCost() << "  "
-              << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "\n";
+              << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "  dense " << std::setprecision(4)
+              << t.dense_cost << "\n";
+    dense.push_back(t.dense_cost);
     if (o.trace) {
       std::cout << "        trace:";
       for (const auto& [time, cost] : t.points) std::cout << " " << ms(time) << ":" << std::setprecision(4) << cost;
@@ -261,7 +280,7 @@ void runAlone(const SceneInputs& in, const Options& o) {
     }
   }
   std::cout << "  median first solution " << ms(median(first)) << " ms, within 2% of the " << o.time << "-s cost "
-            << ms(median(conv)) << " ms\n";
+            << ms(median(conv)) << " ms, dense cost " << std::setprecision(4) << median(dense) << "\n";
 }
 
 void runCompare(const SceneInputs& in, const Options& o) {
