@@ -16,3 +16,4 @@ pe_rrtstar_add_benchmark(bench_estimator estimator_benchmark.cpp)
 pe_rrtstar_add_benchmark(bench_planner planner_benchmark.cpp LIBS pe_rrtstar::ompl)
 # Memory over solve()/clear() cycles (docs/reliability.md); a plain program, no Google Benchmark.
 pe_rrtstar_add_benchmark(planner_cycles planner_cycles.cpp LIBS pe_rrtstar::ompl)
+pe_rrtstar_add_benchmark(bench_nearest_neighbors nearest_neighbors_benchmark.cpp LIBS pe_rrtstar::ompl)

@@ -2,6 +2,7 @@
 
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/geometry.h"
+#include "pe_rrtstar/ompl/planar_nearest_neighbors.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
@@ -127,6 +128,11 @@ void PERRTstar::setRewireFactor(double factor) {
 }
 
 void PERRTstar::setup() {
+  // RRTstar::setup() keeps a structure that is already set. Positions are the planar
+  // space's only coordinates, so the grid's Euclidean distance is the space's.
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
+  if (!nn_ && space.getType() == ompl::base::STATE_SPACE_REAL_VECTOR && space.getDimension() == 2)
+    nn_ = std::make_shared<PlanarNearestNeighbors<Motion*>>([](Motion* const& m) { return positionOf(m->state); });
   ompl::geometric::InformedRRTstar::setup();
   traversability_ = std::dynamic_pointer_cast<const TraversabilityObjective>(opt_);
   supports_.clear();

@@ -3,12 +3,14 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/ompl/path_cost.h"
+#include "pe_rrtstar/ompl/planar_nearest_neighbors.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
@@ -78,6 +80,9 @@ class TreeHarness : public PERRTstar {
     return out;
   }
   std::size_t nnSize() const { return nn_->size(); }
+  bool planarNeighbours() const {
+    return dynamic_cast<const ompl_layer::PlanarNearestNeighbors<Motion*>*>(nn_.get()) != nullptr;
+  }
   bool hasStart(const Motion* m) const {
     return std::find(startMotions_.begin(), startMotions_.end(), m) != startMotions_.end();
   }
@@ -237,27 +242,40 @@ TEST_F(PurnBranch, PathBiasedSamplesFollowTheBestPathWhenItChanges) {
   EXPECT_EQ(fartherThanRadius({1.0, 5.0}, {9.0, 5.2}), 0);
 }
 
-TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
-  // A lattice gives GNAT many equal distances, where remove() can fail; every live motion
-  // must still be found afterwards.
-  auto* start = planner->addStart(5.0, 3.0);
+// A lattice tree, purned five times: every invariant after each.
+void purnALatticeTree(TreeHarness& planner) {
+  auto* start = planner.addStart(5.0, 3.0);
   std::vector<TreeHarness::Motion*> nodes{start};
   ompl::RNG rng(17);
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 20; ++j) {
       if (i == 25 && j == 15) continue;  // (5, 3): the start
       auto* parent = nodes[rng.uniformInt(0, static_cast<int>(nodes.size()) - 1)];
-      nodes.push_back(planner->addChild(parent, 2.5 + 0.1 * i, 1.5 + 0.1 * j, rng.uniform01() < 0.1));
+      nodes.push_back(planner.addChild(parent, 2.5 + 0.1 * i, 1.5 + 0.1 * j, rng.uniform01() < 0.1));
     }
-  ASSERT_EQ(planner->violation(), "");
+  ASSERT_EQ(planner.violation(), "");
   std::size_t removed = 0;
   for (const auto& c : {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.0, 2.5), Eigen::Vector2d(5.0, 3.0),
                         Eigen::Vector2d(5.3, 2.1), Eigen::Vector2d(3.9, 3.4)}) {
-    removed += planner->purn(c.x(), c.y());
-    ASSERT_EQ(planner->violation(), "") << "after purning at " << c.transpose();
+    removed += planner.purn(c.x(), c.y());
+    ASSERT_EQ(planner.violation(), "") << "after purning at " << c.transpose();
   }
   EXPECT_GT(removed, 0u);
-  EXPECT_EQ(planner->live().size() + removed, 600u);
+  EXPECT_EQ(planner.live().size() + removed, 600u);
+}
+
+// On the planar space PE-RRT* keeps its tree in the planar grid.
+TEST_F(PurnBranch, InvariantsHoldOnALatticeTreeWithEqualDistances) {
+  ASSERT_TRUE(planner->planarNeighbours());
+  purnALatticeTree(*planner);
+}
+
+// Equal distances are where GNAT's remove() can fail (PERRTstar then rebuilds it from the
+// live tree); a structure set by the user is kept.
+TEST_F(PurnBranch, InvariantsHoldWithOmplsGnat) {
+  planner->setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
+  ASSERT_FALSE(planner->planarNeighbours());
+  purnALatticeTree(*planner);
 }
 
 // The wall scene: PE-RRT* must find the gap and keep its path away from every obstacle

@@ -36,6 +36,8 @@ namespace pe_rrtstar::ompl_layer {
 /// surviving node gets the cheapest parent among its neighbours (cost parent→new with
 /// τ(new)), and rewires them (cost new→neighbour with τ(neighbour)); nodes in the goal
 /// region become goal motions. Edges are checked with the space's motion validator.
+/// setup() keeps the tree in a PlanarNearestNeighbors grid on a 2D RealVectorStateSpace,
+/// unless a structure was set (setNearestNeighbors), and RRTstar's default elsewhere.
 ///
 /// Uses the problem's optimisation objective (a TraversabilityObjective normally; its
 /// estimator and the validity checker's should be this planner's). Tree pruning, pruned
