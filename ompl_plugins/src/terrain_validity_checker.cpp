@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -132,10 +133,10 @@ double TerrainValidityChecker::footprintRadius(const Eigen::Vector3d& n) const {
          body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
 }
 
-// Filters the map's points in place (no copy of the candidates) and skips every grid cell
-// whose points cannot stand h_crit above the S-Plane (bounded by the cell's box and highest
-// point): the planner pays this query at every vertex it checks, and on open ground or in
-// low vegetation it then touches almost no point.
+// Filters the map's points in place (no copy of the candidates) and, in each grid cell,
+// touches only the points that may stand h_crit above the S-Plane (bounded over the cell's
+// box): the planner pays this query at every lattice node and vertex it checks, and in
+// grass a cell's few tallest returns are all that can be rigid.
 template <class F>
 void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const {
   const Eigen::Vector3d n = supportNormal(e);
@@ -144,19 +145,23 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const Eigen::Vector3d local_centre = centre - origin;
   const double top = body_.height + body_.point_radius;
   const double skip_below = body_.h_crit - 1e-6;  // margin for the frame change's rounding
-  const auto may_hold_rigid = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double max_z) {
-    const double bound = n.z() * (max_z - local_centre.z()) +
-                         std::max(n.x() * (lo.x() - local_centre.x()), n.x() * (hi.x() - local_centre.x())) +
-                         std::max(n.y() * (lo.y() - local_centre.y()), n.y() * (hi.y() - local_centre.y()));
-    return !(bound < skip_below);
+  // A point of the cell at height z is n.z (z − c.z) + n.xy·(xy − c.xy) above the plane,
+  // along its normal; over the cell's box that is at most n.z (z − c.z) + the larger
+  // corner's term, which is below skip_below unless z reaches this floor (n.z > 0).
+  const double inverse_nz = n.z() > 0.0 ? 1.0 / n.z() : 0.0;
+  const auto floor_of_cell = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+    if (!(inverse_nz > 0.0)) return -std::numeric_limits<double>::infinity();  // keep every point
+    const double lean = std::max(n.x() * (lo.x() - local_centre.x()), n.x() * (hi.x() - local_centre.x())) +
+                        std::max(n.y() * (lo.y() - local_centre.y()), n.y() * (hi.y() - local_centre.y()));
+    return local_centre.z() + (skip_below - lean) * inverse_nz;
   };
   // The same local-frame query as PointCloudMap::cylinderQuery.
-  map_->local().forEachInRadiusIf(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
-                                  static_cast<float>(radius), may_hold_rigid, [&](const Eigen::Vector3f& local) {
-                                    const Eigen::Vector3d p = map_->toInput(local);
-                                    const double h = n.dot(p - centre);  // height above the S-Plane
-                                    if (h > body_.h_crit && h < top) f(local, p);
-                                  });
+  map_->local().forEachInRadiusAbove(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
+                                     static_cast<float>(radius), floor_of_cell, [&](const Eigen::Vector3f& local) {
+                                       const Eigen::Vector3d p = map_->toInput(local);
+                                       const double h = n.dot(p - centre);  // height above the S-Plane
+                                       if (h > body_.h_crit && h < top) f(local, p);
+                                     });
 }
 
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {

@@ -58,6 +58,11 @@ GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
   std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
   points_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) points_[cursor[cell_of[i]]++] = points[i];
+  // Highest first within each cell, so that a query for points above a bound can stop at
+  // the first one below it (forEachInRadiusAbove). Ties keep the input order.
+  const auto higher = [](const Point& a, const Point& b) { return a.z() > b.z(); };
+  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+    std::stable_sort(points_.begin() + cell_start_[c], points_.begin() + cell_start_[c + 1], higher);
   cell_max_z_.assign(static_cast<std::size_t>(nx_ * ny_), -std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < points.size(); ++i)
     cell_max_z_[cell_of[i]] = std::max(cell_max_z_[cell_of[i]], points[i].z());

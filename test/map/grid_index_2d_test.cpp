@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace pe_rrtstar {
 namespace {
@@ -54,39 +56,70 @@ TEST(GridIndex2D, RadiusQueryEqualsBruteForce) {
   }
 }
 
-// forEachInRadiusIf: keeping every cell is forEachInRadius (same points, same order); a
-// cell filter on its box and highest point never loses a point that the filter's bound
-// admits (the box holds every point of its cell, max_z bounds their heights).
-TEST(GridIndex2D, CellFilteredQueryIsConservative) {
+// forEachInRadiusAbove: a floor of -infinity is forEachInRadius (same points, same
+// order); a floor that bounds a tilted plane from below over each cell's box never loses
+// a point above the plane, and touches fewer points than the disc holds.
+TEST(GridIndex2D, QueryAboveACellFloorIsConservative) {
   const auto pts = randomPoints(20000, 10.0f, 11);
   for (double cell : {0.0, 0.05, 0.3}) {
     const GridIndex2D index(pts, cell);
     SplitMix64 rng(5);
+    std::size_t touched = 0, in_discs = 0;
     for (int q = 0; q < 200; ++q) {
       const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
       const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
       const float r = static_cast<float>(rng.uniform() * 0.8);
-      const double z_cut = rng.uniform(), x_cut = x + (rng.uniform() - 0.5) * r;
+      const double z_cut = rng.uniform(), slope = rng.uniform() - 0.5;
+      // The plane z = z_cut + slope (px − x); its lowest height over a box is at a corner.
+      const auto plane = [&](double px) { return z_cut + slope * (px - x); };
       std::vector<Eigen::Vector3f> all, kept;
       index.radiusQuery(x, y, r, all);
-      index.forEachInRadiusIf(x, y, r, [](const Eigen::Vector2d&, const Eigen::Vector2d&, double) { return true; },
-                              [&kept](const Eigen::Vector3f& p) { kept.push_back(p); });
+      index.forEachInRadiusAbove(x, y, r,
+                                 [](const Eigen::Vector2d&, const Eigen::Vector2d&) {
+                                   return -std::numeric_limits<double>::infinity();
+                                 },
+                                 [&kept](const Eigen::Vector3f& p) { kept.push_back(p); });
       ASSERT_EQ(kept, all);
       kept.clear();
-      index.forEachInRadiusIf(
+      index.forEachInRadiusAbove(
           x, y, r,
-          [&](const Eigen::Vector2d&, const Eigen::Vector2d& hi, double max_z) { return max_z > z_cut && hi.x() >= x_cut; },
+          [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+            return std::min(plane(std::max(lo.x(), -1e6)), plane(std::min(hi.x(), 1e6)));
+          },
           [&](const Eigen::Vector3f& p) {
-            if (p.z() > z_cut && p.x() >= x_cut) kept.push_back(p);
+            ++touched;
+            if (p.z() > plane(p.x())) kept.push_back(p);
           });
+      in_discs += all.size();
       std::vector<Eigen::Vector3f> want;
       for (const auto& p : bruteForce(pts, x, y, r))
-        if (p.z() > z_cut && p.x() >= x_cut) want.push_back(p);
+        if (p.z() > plane(p.x())) want.push_back(p);
       sortPoints(kept);
       sortPoints(want);
       ASSERT_EQ(kept, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
     }
+    EXPECT_LT(touched, in_discs) << "cell " << cell;
   }
+}
+
+TEST(GridIndex2D, PointsOfACellAreHighestFirst) {
+  const auto pts = randomPoints(5000, 3.0f, 2);
+  const GridIndex2D index(pts, 0.3);
+  std::size_t descents = 0;
+  for (std::size_t i = 0; i + 1 < index.size(); ++i) {
+    const auto& a = index.points()[i];
+    const auto& b = index.points()[i + 1];
+    // Within a cell z never rises; where it rises, a new cell begins.
+    if (b.z() > a.z()) {
+      const auto cellOf = [&](const Eigen::Vector3f& p) {
+        return std::make_pair(std::floor((p.x() - index.lower().x()) / 0.3), std::floor((p.y() - index.lower().y()) / 0.3));
+      };
+      EXPECT_NE(cellOf(a), cellOf(b)) << "at " << i;
+    } else {
+      ++descents;
+    }
+  }
+  EXPECT_GT(descents, index.size() / 2);
 }
 
 TEST(GridIndex2D, QueryCoveringEverythingReturnsAll) {

@@ -244,7 +244,9 @@ TEST(TerrainMotionValidator, CellsCrossedAreTheCellsTheSegmentPassesThrough) {
       const auto ij = indexOf(p);
       const Eigen::Vector2d off = p / side + Eigen::Vector2d::Constant(0.5);
       const bool on_boundary = std::abs(off.x() - std::round(off.x())) < 1e-9 || std::abs(off.y() - std::round(off.y())) < 1e-9;
-      if (!on_boundary) EXPECT_EQ(listed.count(ij), 1u) << "segment " << k << " point " << i;
+      if (!on_boundary) {
+        EXPECT_EQ(listed.count(ij), 1u) << "segment " << k << " point " << i;
+      }
     }
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();

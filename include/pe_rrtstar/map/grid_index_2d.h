@@ -14,8 +14,9 @@ namespace pe_rrtstar {
 
 /// Stores 3D points sorted by the 2D grid cell (x, y) they fall in, in one contiguous
 /// array, so that "all points within radius r of (x, y)" visits one contiguous span of
-/// memory per grid row. Build is O(n) (counting sort); a query costs the cells it
-/// overlaps. Coordinates are metres in the map's local (re-centred) frame, as float.
+/// memory per grid row; within a cell, highest first. Build is a counting sort by cell,
+/// then a sort of each cell's few points by z; a query costs the cells it overlaps.
+/// Coordinates are metres in the map's local (re-centred) frame, as float.
 class GridIndex2D {
  public:
   using Point = Eigen::Vector3f;
@@ -30,7 +31,7 @@ class GridIndex2D {
   bool empty() const { return points_.empty(); }
   double cellSize() const { return cell_size_; }
 
-  /// Points in the index's order (sorted by cell).
+  /// Points in the index's order (sorted by cell, then by z, highest first).
   const std::vector<Point>& points() const { return points_; }
 
   /// Lower-left and upper-right corner of the points' 2D bounding box (local frame).
@@ -41,12 +42,14 @@ class GridIndex2D {
   template <class F>
   void forEachInRadius(float x, float y, float r, F&& f) const;
 
-  /// As forEachInRadius, but skips every grid cell for which
-  /// keep_cell(lower_xy, upper_xy, max_z) is false, with the cell's 2D box (local frame,
-  /// widened by a rounding margin, so every point of the cell lies in it) and the highest z
-  /// of its points: a caller that can bound what it looks for per cell skips most points.
-  template <class KeepCell, class F>
-  void forEachInRadiusIf(float x, float y, float r, KeepCell&& keep_cell, F&& f) const;
+  /// As forEachInRadius, but only for the points of each grid cell with z >=
+  /// floor_of_cell(lower_xy, upper_xy), a double from the cell's 2D box (local frame,
+  /// widened by a rounding margin, so every point of the cell lies in it); -infinity keeps
+  /// the cell whole. A caller that can bound the height of what it looks for per cell
+  /// (a point above a plane) touches only the cells' points above that bound: a cell's
+  /// points are visited highest first and the visit stops at the first one below it.
+  template <class FloorOfCell, class F>
+  void forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& floor_of_cell, F&& f) const;
 
   /// Appends every point within radius r of (x, y) to `out` (which is not cleared).
   void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
@@ -87,8 +90,8 @@ void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
   }
 }
 
-template <class KeepCell, class F>
-void GridIndex2D::forEachInRadiusIf(float x, float y, float r, KeepCell&& keep_cell, F&& f) const {
+template <class FloorOfCell, class F>
+void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& floor_of_cell, F&& f) const {
   if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
   const std::int64_t x0 = cellX(x - r), x1 = cellX(x + r);
   const std::int64_t y0 = cellY(y - r), y1 = cellY(y + r);
@@ -105,10 +108,11 @@ void GridIndex2D::forEachInRadiusIf(float x, float y, float r, KeepCell&& keep_c
       if (cell_start_[c] == cell_start_[c + 1]) continue;
       const double xlo = cx == 0 ? -1e30 : lower_.x() + cx * cell - margin;
       const double xhi = cx == nx_ - 1 ? 1e30 : lower_.x() + (cx + 1) * cell + margin;
-      if (!keep_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi), static_cast<double>(cell_max_z_[c])))
-        continue;
+      const double floor = floor_of_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi));
+      if (!(static_cast<double>(cell_max_z_[c]) >= floor)) continue;  // the whole cell is below
       for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
         const Point& p = points_[i];
+        if (!(static_cast<double>(p.z()) >= floor)) break;  // so is every later point of the cell
         const float dx = p.x() - x, dy = p.y() - y;
         if (dx * dx + dy * dy <= r2) f(p);
       }
