@@ -60,12 +60,26 @@ GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
   for (std::size_t i = 0; i < points.size(); ++i) points_[cursor[cell_of[i]]++] = points[i];
   // Highest first within each cell, so that a query for points above a bound can stop at
   // the first one below it (forEachInRadiusAbove). Ties keep the input order.
-  const auto higher = [](const Point& a, const Point& b) { return a.z() > b.z(); };
-  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
-    std::stable_sort(points_.begin() + cell_start_[c], points_.begin() + cell_start_[c + 1], higher);
+  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) sortHighestFirst(cell_start_[c], cell_start_[c + 1]);
   cell_max_z_.assign(static_cast<std::size_t>(nx_ * ny_), -std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < points.size(); ++i)
     cell_max_z_[cell_of[i]] = std::max(cell_max_z_[cell_of[i]], points[i].z());
+}
+
+void GridIndex2D::sortHighestFirst(std::uint32_t begin, std::uint32_t end) {
+  constexpr std::uint32_t kInsertionLimit = 32;  // a cell holds about 16 points
+  const auto higher = [](const Point& a, const Point& b) { return a.z() > b.z(); };
+  if (end - begin > kInsertionLimit) {
+    std::stable_sort(points_.begin() + begin, points_.begin() + end, higher);
+    return;
+  }
+  // Insertion sort: no buffer to allocate per cell, and stable.
+  for (std::uint32_t i = begin + 1; i < end; ++i) {
+    const Point p = points_[i];
+    std::uint32_t j = i;
+    for (; j > begin && higher(p, points_[j - 1]); --j) points_[j] = points_[j - 1];
+    points_[j] = p;
+  }
 }
 
 std::int64_t GridIndex2D::cellCoordinate(float offset, float inv_cell, std::int64_t n) {

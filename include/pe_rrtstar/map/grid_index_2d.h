@@ -55,6 +55,8 @@ class GridIndex2D {
   void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
 
  private:
+  // Sorts points_[begin, end) by z, highest first, stably.
+  void sortHighestFirst(std::uint32_t begin, std::uint32_t end);
   // Cell coordinate, clamped to [-1, n] so that far-away queries cannot overflow.
   static std::int64_t cellCoordinate(float offset, float inv_cell, std::int64_t n);
   std::int64_t cellX(float x) const { return cellCoordinate(x - lower_.x(), inv_cell_, nx_); }
