@@ -21,8 +21,9 @@ namespace pe_rrtstar::ompl_layer {
 /// ompl::NearestNeighbors over elements with a 2D position (x, y, metres), for the planners
 /// of a 2D RealVectorStateSpace, where the planner's distance is the Euclidean distance of
 /// the positions. Distances are computed from the positions (the distance function OMPL
-/// sets is kept but not called): a GNAT's metric-tree bounds are loose in two dimensions,
-/// while a grid visits only the cells around the query.
+/// sets is kept but not called): a grid visits only the cells around the query, where
+/// OMPL's GNAT, a metric tree for any space, answers RRT*'s queries 2 to 10 times slower
+/// (docs/benchmarks.md).
 ///
 /// The grid covers the bounding box of the elements; it is rebuilt, in O(n), when an
 /// element lands outside it (the box then grows by a quarter of its size on every side,
