@@ -670,22 +670,19 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
   const float ceiling =
       floor_ ? floor_->lowestNear(lx, ly) + static_cast<float>(options_.overhead_clearance)
              : std::numeric_limits<float>::infinity();
-  const auto overhead = [ceiling](const Eigen::Vector3f& p) { return !(p.z() <= ceiling); };
-  // One query of the tilt's disc; with a wider one the fit takes its points within the
-  // plane radius.
+  // One pass over the tilt's disc (PointCloudMap::cylinderQuery's, in the map's frame):
+  // overhead points out, and with a wider disc the plane radius's points into the cylinder.
   const double disc = options_.tiltRadius();
   const bool wider = disc > options_.radius;
   std::vector<Eigen::Vector3f>& around = wider ? buffers.wide : cylinder;
   around.clear();
-  map_.cylinderQuery(x, y, disc, around);
-  around.erase(std::remove_if(around.begin(), around.end(), overhead), around.end());
-  if (wider) {
-    const float r2 = static_cast<float>(options_.radius * options_.radius);
-    for (const auto& p : around) {
-      const float dx = p.x() - lx, dy = p.y() - ly;
-      if (dx * dx + dy * dy <= r2) cylinder.push_back(p);
-    }
-  }
+  const float r2 = static_cast<float>(options_.radius * options_.radius);
+  map_.local().forEachInRadius(lx, ly, static_cast<float>(disc), [&](const Eigen::Vector3f& p) {
+    if (!(p.z() <= ceiling)) return;  // overhead
+    around.push_back(p);
+    const float dx = p.x() - lx, dy = p.y() - ly;
+    if (wider && dx * dx + dy * dy <= r2) cylinder.push_back(p);
+  });
   SurfPlane plane = fitPlane(cylinder, around, disc, x - o.x(), y - o.y(), options_, seed, buffers);
   plane.center += o;
   return plane;
