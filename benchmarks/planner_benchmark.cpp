@@ -29,6 +29,7 @@
 // every 0.2 ms), so times are exact to that and add no thread. Medians are printed.
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/config/ini_file.h"
 #include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
@@ -197,17 +198,6 @@ struct Trace {
   }
 };
 
-// The path's waypoints with points inserted so that no piece is longer than `step`.
-std::vector<Eigen::Vector2d> densified(const std::vector<Eigen::Vector2d>& path, double step) {
-  std::vector<Eigen::Vector2d> out;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const int pieces = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).norm() / step)));
-    for (int k = 0; k < pieces; ++k) out.push_back(path[i] + (path[i + 1] - path[i]) * (double(k) / pieces));
-  }
-  if (!path.empty()) out.push_back(path.back());
-  return out;
-}
-
 unsigned iterationsOf(const ob::Planner& planner) {
   const auto& props = planner.getPlannerProgressProperties();
   const auto it = props.find("iterations INTEGER");
@@ -233,7 +223,7 @@ Trace runTimed(const Problem& p, double seconds, const pe_rrtstar::TerrainEstima
   if (const auto path = p.pdef->getSolutionPath()) {
     const auto& geometric = static_cast<const ompl::geometric::PathGeometric&>(*path);
     trace.cost = pl::recomputePathCost(pe_estimator, geometric);
-    trace.dense_cost = pl::recomputePathCost(pe_estimator, densified(pl::waypoints(geometric), kDenseStep));
+    trace.dense_cost = pl::recomputePathCost(pe_estimator, pe_rrtstar::densified(pl::waypoints(geometric), kDenseStep));
   }
   return trace;
 }

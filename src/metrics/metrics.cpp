@@ -1,7 +1,8 @@
 #include "pe_rrtstar/metrics/metrics.h"
 
-#include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/geometry.h"
+#include "pe_rrtstar/common/text_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -129,16 +130,8 @@ PathMetrics evaluatePath(const GroundTruth& truth, const std::vector<Eigen::Vect
 
   PathAccumulator acc(truth, options);
   acc.samplePoint(path.front());
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector2d a = path[i - 1], b = path[i];
-    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / options.step)));
-    Eigen::Vector2d prev = a;
-    for (int k = 1; k <= pieces; ++k) {
-      const Eigen::Vector2d next = k == pieces ? b : Eigen::Vector2d(a + (b - a) * (double(k) / pieces));
-      acc.piece(prev, next);
-      prev = next;
-    }
-  }
+  const std::vector<Eigen::Vector2d> points = densified(path, options.step);
+  for (std::size_t i = 1; i < points.size(); ++i) acc.piece(points[i - 1], points[i]);
   PathMetrics m = acc.finish();
   m.waypoints = path.size();
   clearanceOf(truth, path, m);

@@ -40,5 +40,20 @@ TEST(PointAlongPolyline, OneVertexOrZeroLengthGivesTheFirstVertex) {
   EXPECT_TRUE(pointAlongPolyline(std::vector<Eigen::Vector2d>(2, p), 0.7).isApprox(p));
 }
 
+TEST(Densified, NoPieceLongerThanTheStepAndTheVerticesKeptExactly) {
+  const std::vector<Eigen::Vector2d> l = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, {1.0, 0.25}, {0.3, 0.25}};
+  const std::vector<Eigen::Vector2d> d = densified(l, 0.1);
+  // 10 + 1 (the repeated vertex) + 3 + 7 pieces, and the last vertex.
+  ASSERT_EQ(d.size(), 22u);
+  for (std::size_t i = 1; i < d.size(); ++i) EXPECT_LE((d[i] - d[i - 1]).norm(), 0.1 + kTol) << "piece " << i;
+  EXPECT_EQ(d[0], l[0]);
+  EXPECT_EQ(d[10], l[1]);
+  EXPECT_EQ(d[11], l[2]);
+  EXPECT_EQ(d[14], l[3]);
+  EXPECT_EQ(d.back(), l.back());
+  EXPECT_TRUE(densified({}, 0.1).empty());
+  EXPECT_EQ(densified({l[3]}, 0.1), std::vector<Eigen::Vector2d>{l[3]});
+}
+
 }  // namespace
 }  // namespace pe_rrtstar

@@ -1,10 +1,12 @@
 #pragma once
 /// \file
-/// Small 2D geometry shared by the scene's clearances and the planner's pruning.
+/// Small 2D geometry shared by the scene's clearances, the planner's pruning and the path
+/// metrics.
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -34,6 +36,20 @@ inline Eigen::Vector2d pointAlongPolyline(const std::vector<Eigen::Vector2d>& po
     remaining -= length;
   }
   return total > 0.0 ? polyline.back() : polyline.front();
+}
+
+/// The polyline with points inserted so that no piece is longer than `max_step` (> 0):
+/// each segment a–b is cut into ceil(|b − a| / max_step) equal pieces (at least one, so a
+/// repeated vertex stays), at a + (b − a)·k/pieces. Its vertices are kept exactly.
+inline std::vector<Eigen::Vector2d> densified(const std::vector<Eigen::Vector2d>& polyline, double max_step) {
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[i + 1];
+    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_step)));
+    for (int k = 0; k < pieces; ++k) out.push_back(k == 0 ? a : Eigen::Vector2d(a + (b - a) * (double(k) / pieces)));
+  }
+  if (!polyline.empty()) out.push_back(polyline.back());
+  return out;
 }
 
 }  // namespace pe_rrtstar
