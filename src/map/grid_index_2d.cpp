@@ -61,14 +61,20 @@ GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
   // Highest first within each cell, so that a query for points above a bound can stop at
   // the first one below it (forEachInRadiusAbove). Ties keep the input order.
   for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) sortHighestFirst(cell_start_[c], cell_start_[c + 1]);
+  // A cell's highest z is its first point's (-inf for none, or only NaN), kept apart so
+  // that a query skips a cell without touching its points.
   cell_max_z_.assign(static_cast<std::size_t>(nx_ * ny_), -std::numeric_limits<float>::infinity());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    cell_max_z_[cell_of[i]] = std::max(cell_max_z_[cell_of[i]], points[i].z());
+  for (std::size_t c = 0; c < cell_max_z_.size(); ++c)
+    if (cell_start_[c] < cell_start_[c + 1] && !std::isnan(points_[cell_start_[c]].z()))
+      cell_max_z_[c] = points_[cell_start_[c]].z();
 }
 
 void GridIndex2D::sortHighestFirst(std::uint32_t begin, std::uint32_t end) {
   constexpr std::uint32_t kInsertionLimit = 32;  // a cell holds about 16 points
-  const auto higher = [](const Point& a, const Point& b) { return a.z() > b.z(); };
+  // A NaN z sorts last (and the order stays a strict weak one, as the sorts need).
+  const auto higher = [](const Point& a, const Point& b) {
+    return a.z() > b.z() || (!std::isnan(a.z()) && std::isnan(b.z()));
+  };
   if (end - begin > kInsertionLimit) {
     std::stable_sort(points_.begin() + begin, points_.begin() + end, higher);
     return;

@@ -122,6 +122,32 @@ TEST(GridIndex2D, PointsOfACellAreHighestFirst) {
   EXPECT_GT(descents, index.size() / 2);
 }
 
+// Points with a NaN height (the map drops them; a direct user may not) sort last in their
+// cell: a floor of -infinity still visits every point, and a finite floor finds the same
+// points above it as brute force.
+TEST(GridIndex2D, NanHeightsDoNotBreakTheCellOrder) {
+  auto pts = randomPoints(4000, 2.0f, 9);
+  for (std::size_t i = 0; i < pts.size(); i += 3) pts[i].z() = std::numeric_limits<float>::quiet_NaN();
+  const GridIndex2D index(pts, 0.2);
+  std::size_t all = 0, kept = 0;
+  index.forEachInRadius(1.0f, 0.5f, 0.7f, [&](const Eigen::Vector3f&) { ++all; });
+  index.forEachInRadiusAbove(
+      1.0f, 0.5f, 0.7f, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return -std::numeric_limits<double>::infinity(); },
+      [&](const Eigen::Vector3f&) { ++kept; });
+  EXPECT_EQ(kept, all);
+  std::vector<Eigen::Vector3f> above, want;
+  index.forEachInRadiusAbove(1.0f, 0.5f, 0.7f, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return 0.5; },
+                             [&](const Eigen::Vector3f& p) {
+                               if (p.z() >= 0.5f) above.push_back(p);
+                             });
+  for (const auto& p : bruteForce(pts, 1.0f, 0.5f, 0.7f))
+    if (p.z() >= 0.5f) want.push_back(p);
+  sortPoints(above);
+  sortPoints(want);
+  EXPECT_EQ(above, want);
+  EXPECT_FALSE(want.empty());
+}
+
 TEST(GridIndex2D, QueryCoveringEverythingReturnsAll) {
   const auto pts = randomPoints(1000, 5.0f, 3);
   const GridIndex2D index(pts, 0.0);

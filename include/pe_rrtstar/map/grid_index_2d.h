@@ -114,7 +114,7 @@ void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& 
       if (!(static_cast<double>(cell_max_z_[c]) >= floor)) continue;  // the whole cell is below
       for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
         const Point& p = points_[i];
-        if (!(static_cast<double>(p.z()) >= floor)) break;  // so is every later point of the cell
+        if (static_cast<double>(p.z()) < floor) break;  // so is every later point (a NaN z sorts last)
         const float dx = p.x() - x, dy = p.y() - y;
         if (dx * dx + dy * dy <= r2) f(p);
       }
