@@ -25,8 +25,8 @@ struct Plane {
   double heightAt(double x, double y) const { return -(n.x() * x + n.y() * y + d) / n.z(); }
 };
 
-// A plane's signed distance in float: enough to rank candidates and to count or bin the
-// points, which the footprint stores in float; the chosen plane is refined in double.
+// A plane's signed distance in float: enough to rank candidates, to count or bin the
+// points and to select a refinement's band, all over points stored in float.
 struct FloatPlane {
   explicit FloatPlane(const Plane& p)
       : a(static_cast<float>(p.n.x())), b(static_cast<float>(p.n.y())), c(static_cast<float>(p.n.z())),
@@ -97,30 +97,9 @@ bool planeFromMoments(const Moments& m, Plane& plane) {
   return true;
 }
 
-// Least-squares plane through the points within `threshold` of `plane`, accumulated in
-// one pass. Returns false (and leaves `plane`) when the inliers do not span a plane.
-bool refine(const std::vector<Eigen::Vector3d>& pts, double threshold, Plane& plane) {
-  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;  // the symmetric p pᵀ's sum
-  Moments m;
-  for (const auto& p : pts) {
-    // Branch-free (inliers are unpredictable in grass): an outlier adds exact zeros.
-    const double w = std::abs(plane.signedDistance(p)) <= threshold ? 1.0 : 0.0;
-    const Eigen::Vector3d q = w * p;
-    m.sum += q;
-    xx += q.x() * p.x();
-    xy += q.x() * p.y();
-    xz += q.x() * p.z();
-    yy += q.y() * p.y();
-    yz += q.y() * p.z();
-    zz += q.z() * p.z();
-    m.count += w;
-  }
-  m.second << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-  return planeFromMoments(m, plane);
-}
-
-// A wider disc's points as float columns in the fit's centred frame: the tilt's passes run
-// over a few thousand of them, and Eigen's reductions over float columns are vectorised.
+// Points as float columns in the fit's centred frame: each refinement is a pass over a few
+// hundred (the fit's disc) to a few thousand (the tilt's) of them, and Eigen's reductions
+// over float columns are vectorised.
 struct Columns {
   Eigen::ArrayXf x, y, z;
   void assign(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& offset) {
@@ -137,9 +116,12 @@ struct Columns {
   }
 };
 
-// refine() over columns: kLanes points at a time in Eigen's (vectorised) packets, summed
-// lane by lane in float. The points lie within a metre of the centre, so the sums' float
-// rounding (about 1e-7 relative) stays far below the tilt's noise (about 1e-2 rad).
+// Least-squares plane through the points within `threshold` of `plane`, accumulated in one
+// pass, kLanes points at a time in Eigen's (vectorised) packets and summed lane by lane in
+// float; the moments are solved in double. The points lie within a metre of the centre, so
+// the sums' float rounding (about 1e-7 relative) stays far below the plane's noise (about
+// 1e-2 rad of tilt, 1e-3 m of height). Returns false (and leaves `plane`) when the inliers
+// do not span a plane.
 bool refine(const Columns& c, double threshold, Plane& plane) {
   constexpr Eigen::Index kLanes = 4;
   constexpr float kStep = 0x1p100f;
@@ -296,9 +278,6 @@ class Footprint {
   void build(const std::vector<Eigen::Vector3d>& pts, double radius, double cell_size) {
     grid_.prepare(radius, cell_size);
     side_ = grid_.side();
-    xs_.clear();
-    ys_.clear();
-    zs_.clear();
     cell_of_.clear();
     occupied_.clear();
     largest_span_ = 0;
@@ -315,17 +294,27 @@ class Footprint {
     }
     members_.resize(pts.size());
     for (std::uint32_t i = 0; i < pts.size(); ++i) members_[count_[cell_of_[i]]++] = i;
-    for (const std::uint32_t i : members_) {  // coordinates in cell order, for score()
-      xs_.push_back(static_cast<float>(pts[i].x()));
-      ys_.push_back(static_cast<float>(pts[i].y()));
-      zs_.push_back(static_cast<float>(pts[i].z()));
+    const Eigen::Index n = static_cast<Eigen::Index>(pts.size());
+    points_.x.resize(n);
+    points_.y.resize(n);
+    points_.z.resize(n);
+    for (Eigen::Index k = 0; k < n; ++k) {  // coordinates in cell order
+      const Eigen::Vector3d& p = pts[members_[static_cast<std::size_t>(k)]];
+      points_.x(k) = static_cast<float>(p.x());
+      points_.y(k) = static_cast<float>(p.y());
+      points_.z(k) = static_cast<float>(p.z());
     }
   }
 
   std::size_t occupiedCells() const { return occupied_.size(); }
 
+  // The points in cell order, centred as `pts` was, in float.
+  const Columns& points() const { return points_; }
+
   // Signed distance to `f` of the k-th point in cell order.
-  float distanceOf(const FloatPlane& f, std::size_t k) const { return f.distance(xs_[k], ys_[k], zs_[k]); }
+  float distanceOf(const FloatPlane& f, Eigen::Index k) const {
+    return f.distance(points_.x(k), points_.y(k), points_.z(k));
+  }
 
   // A point drawn uniformly over the occupied cells, then within its cell.
   std::uint32_t sample(SplitMix64& rng) const {
@@ -362,12 +351,13 @@ class Footprint {
     const float t = static_cast<float>(threshold);
     // Inliers counted as a running sum over the cell-ordered points; a cell is covered when
     // the sum grows across its span. Both loops are branch-free.
-    prefix_.resize(xs_.size() + 1);
+    const Eigen::Index n = points_.x.size();
+    prefix_.resize(static_cast<std::size_t>(n) + 1);
     std::uint32_t inliers = 0;
     prefix_[0] = 0;
-    for (std::size_t k = 0; k < xs_.size(); ++k) {
+    for (Eigen::Index k = 0; k < n; ++k) {
       inliers += std::abs(distanceOf(f, k)) <= t;
-      prefix_[k + 1] = inliers;
+      prefix_[static_cast<std::size_t>(k) + 1] = inliers;
     }
     std::size_t cells = 0;
     for (const Span& s : occupied_) cells += prefix_[s.begin + s.size] > prefix_[s.begin];
@@ -382,7 +372,7 @@ class Footprint {
   };
   DiscCells grid_;  // of the last build()
   int side_ = 1;    // grid_.side()
-  std::vector<float> xs_, ys_, zs_;  // in cell order (members_'s)
+  Columns points_;  // in cell order (members_'s)
   std::vector<std::uint16_t> cell_of_;
   std::vector<std::uint32_t> members_;  // point indices grouped by cell
   std::vector<Span> occupied_;
@@ -561,14 +551,15 @@ Eigen::Vector2d densityGradientOver(const Columns& disc, double radius, const Ei
 bool fitCentred(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions& options, std::uint64_t seed,
                 Footprint& footprint, Plane& plane, double& band) {
   band = options.inlier_threshold;
-  if (!ransac(pts, options, seed, footprint, plane) || !refine(pts, band, plane) || !refine(pts, band, plane))
-    return false;
+  if (!ransac(pts, options, seed, footprint, plane)) return false;
+  const Columns& points = footprint.points();
+  if (!refine(points, band, plane) || !refine(points, band, plane)) return false;
   if (options.refine_sigmas > 0.0) {
     band = refineBand(plane, options, footprint);
     Plane wide = plane;
     // A trunk's base in the band can pull the wider fit up its side: keep it only as steep
     // as RANSAC's candidates may be.
-    if (band > options.inlier_threshold && refine(pts, band, wide) && wide.n.z() >= std::cos(options.max_tilt))
+    if (band > options.inlier_threshold && refine(points, band, wide) && wide.n.z() >= std::cos(options.max_tilt))
       plane = wide;
   }
   return true;
