@@ -650,6 +650,25 @@ SurfPlane SurfPlaneFitter::fit(double x, double y) const {
   return fit(x, y, workspace);
 }
 
+namespace {
+
+// Appends the points of [begin, end) that `keep` accepts to `out`, in order. Each point is
+// written and the end advanced by the verdict, without a branch: at a disc's rim, which
+// points fall inside is unpredictable.
+template <class Keep>
+void appendIf(const Eigen::Vector3f* begin, const Eigen::Vector3f* end, const Keep& keep,
+              std::vector<Eigen::Vector3f>& out) {
+  std::size_t kept = out.size();
+  out.resize(kept + static_cast<std::size_t>(end - begin));
+  for (const Eigen::Vector3f* p = begin; p != end; ++p) {
+    out[kept] = *p;
+    kept += keep(*p) ? 1 : 0;
+  }
+  out.resize(kept);
+}
+
+}  // namespace
+
 SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace) const {
   SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
   std::vector<Eigen::Vector3f>& cylinder = buffers.cylinder;
@@ -661,19 +680,25 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
   const float ceiling =
       floor_ ? floor_->lowestNear(lx, ly) + static_cast<float>(options_.overhead_clearance)
              : std::numeric_limits<float>::infinity();
-  // One pass over the tilt's disc (PointCloudMap::cylinderQuery's, in the map's frame):
-  // overhead points out, and with a wider disc the plane radius's points into the cylinder.
+  // The tilt's disc (PointCloudMap::cylinderQuery's points, in the map's frame) without the
+  // overhead points, and with a wider disc the plane radius's points of it as the cylinder.
   const double disc = options_.tiltRadius();
   const bool wider = disc > options_.radius;
   std::vector<Eigen::Vector3f>& around = wider ? buffers.wide : cylinder;
   around.clear();
-  const float r2 = static_cast<float>(options_.radius * options_.radius);
-  map_.local().forEachInRadius(lx, ly, static_cast<float>(disc), [&](const Eigen::Vector3f& p) {
-    if (!(p.z() <= ceiling)) return;  // overhead
-    around.push_back(p);
+  const float disc_f = static_cast<float>(disc), disc2 = disc_f * disc_f;
+  const auto within = [lx, ly](const Eigen::Vector3f& p, float r2) {
     const float dx = p.x() - lx, dy = p.y() - ly;
-    if (wider && dx * dx + dy * dy <= r2) cylinder.push_back(p);
+    return dx * dx + dy * dy <= r2;
+  };
+  map_.local().forEachRowSpan(lx, ly, disc_f, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
+    appendIf(begin, end, [&](const Eigen::Vector3f& p) { return within(p, disc2) & (p.z() <= ceiling); }, around);
   });
+  if (wider) {
+    const float r2 = static_cast<float>(options_.radius * options_.radius);
+    appendIf(around.data(), around.data() + around.size(), [&](const Eigen::Vector3f& p) { return within(p, r2); },
+             cylinder);
+  }
   SurfPlane plane = fitPlane(cylinder, around, disc, x - o.x(), y - o.y(), options_, seed, buffers);
   plane.center += o;
   return plane;

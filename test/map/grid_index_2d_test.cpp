@@ -148,6 +148,41 @@ TEST(GridIndex2D, NanHeightsDoNotBreakTheCellOrder) {
   EXPECT_FALSE(want.empty());
 }
 
+// forEachRowSpan: each span is a contiguous run of the index's points, in its order, one
+// per grid row, none repeated; together they hold every point within r, and only points
+// whose cell overlaps the query's square (so within r plus one cell's diagonal).
+TEST(GridIndex2D, RowSpansCoverTheDiscInIndexOrder) {
+  const auto pts = randomPoints(20000, 10.0f, 13);
+  for (double cell : {0.0, 0.05, 0.3}) {
+    const GridIndex2D index(pts, cell);
+    const Eigen::Vector3f* const first = index.points().data();
+    const float slack = static_cast<float>(std::sqrt(2.0) * index.cellSize()) + 1e-4f;
+    SplitMix64 rng(17);
+    for (int q = 0; q < 200; ++q) {
+      const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
+      const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
+      const float r = static_cast<float>(rng.uniform() * 0.8);
+      std::vector<Eigen::Vector3f> in_disc;
+      const Eigen::Vector3f* previous_end = first;
+      index.forEachRowSpan(x, y, r, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
+        ASSERT_LE(previous_end, begin) << "spans out of the index's order";
+        ASSERT_LE(begin, end);
+        ASSERT_LE(end, first + index.size());
+        previous_end = end;
+        for (const Eigen::Vector3f* p = begin; p != end; ++p) {
+          const float dx = p->x() - x, dy = p->y() - y;
+          EXPECT_LE(std::max(std::abs(dx), std::abs(dy)), r + slack) << "a point of a cell outside the square";
+          if (dx * dx + dy * dy <= r * r) in_disc.push_back(*p);
+        }
+      });
+      auto want = bruteForce(pts, x, y, r);
+      sortPoints(in_disc);
+      sortPoints(want);
+      ASSERT_EQ(in_disc, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
+    }
+  }
+}
+
 TEST(GridIndex2D, QueryCoveringEverythingReturnsAll) {
   const auto pts = randomPoints(1000, 5.0f, 3);
   const GridIndex2D index(pts, 0.0);
@@ -166,6 +201,14 @@ TEST(GridIndex2D, DegenerateQueriesReturnNothingAndDoNotCrash) {
   index.radiusQuery(1.0f, 1.0f, NAN, got);
   index.radiusQuery(1e30f, -1e30f, 1.0f, got);
   EXPECT_TRUE(got.empty());
+  int spans = 0;
+  const auto count = [&spans](const Eigen::Vector3f*, const Eigen::Vector3f*) { ++spans; };
+  index.forEachRowSpan(NAN, 1.0f, 1.0f, count);
+  index.forEachRowSpan(1.0f, INFINITY, 1.0f, count);
+  index.forEachRowSpan(1.0f, 1.0f, -1.0f, count);
+  index.forEachRowSpan(1.0f, 1.0f, NAN, count);
+  index.forEachRowSpan(1e30f, -1e30f, 1.0f, count);
+  EXPECT_EQ(spans, 0);
 }
 
 TEST(GridIndex2D, EmptyAndSinglePointIndexes) {

@@ -42,6 +42,14 @@ class GridIndex2D {
   template <class F>
   void forEachInRadius(float x, float y, float r, F&& f) const;
 
+  /// Calls f(const Point* begin, const Point* end) once for each grid row that the square
+  /// [x−r, x+r] × [y−r, y+r] overlaps, with the points of that row's cells in the square's
+  /// columns: a superset of the row's points within r of (x, y), contiguous, in the index's
+  /// order. Nothing is called for a non-finite query or r < 0. A caller that tests the
+  /// distance itself can keep points without a branch a point.
+  template <class F>
+  void forEachRowSpan(float x, float y, float r, F&& f) const;
+
   /// As forEachInRadius, but only for the points of each grid cell with z >=
   /// floor_of_cell(lower_xy, upper_xy), a double from the cell's 2D box (local frame,
   /// widened by a rounding margin, so every point of the cell lies in it); -infinity keeps
@@ -74,22 +82,27 @@ class GridIndex2D {
 };
 
 template <class F>
-void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
+void GridIndex2D::forEachRowSpan(float x, float y, float r, F&& f) const {
   if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
   const std::int64_t x0 = cellX(x - r), x1 = cellX(x + r);
   const std::int64_t y0 = cellY(y - r), y1 = cellY(y + r);
   if (x1 < 0 || y1 < 0 || x0 >= nx_ || y0 >= ny_) return;
-  const float r2 = r * r;
   for (std::int64_t cy = std::max<std::int64_t>(y0, 0); cy <= std::min(y1, ny_ - 1); ++cy) {
     const std::int64_t row = cy * nx_;
-    const std::uint32_t begin = cell_start_[row + std::max<std::int64_t>(x0, 0)];
-    const std::uint32_t end = cell_start_[row + std::min(x1, nx_ - 1) + 1];
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const Point& p = points_[i];
-      const float dx = p.x() - x, dy = p.y() - y;
-      if (dx * dx + dy * dy <= r2) f(p);
-    }
+    const Point* const first = points_.data();
+    f(first + cell_start_[row + std::max<std::int64_t>(x0, 0)], first + cell_start_[row + std::min(x1, nx_ - 1) + 1]);
   }
+}
+
+template <class F>
+void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
+  const float r2 = r * r;
+  forEachRowSpan(x, y, r, [&](const Point* begin, const Point* end) {
+    for (const Point* p = begin; p != end; ++p) {
+      const float dx = p->x() - x, dy = p->y() - y;
+      if (dx * dx + dy * dy <= r2) f(*p);
+    }
+  });
 }
 
 template <class FloorOfCell, class F>
