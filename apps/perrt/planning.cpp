@@ -114,6 +114,7 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   in.start = config.problem.start;
   in.goal = config.problem.goal;
   in.threshold = config.problem.threshold;
+  in.terrain_on_lattice = config.problem.terrain_lattice;
   in.origin = config.file.source();
   pe_rrtstar::ompl_layer::TerrainProblem problem = pe_rrtstar::ompl_layer::makeTerrainProblem(in);
   p.obstacles = problem.obstacles;

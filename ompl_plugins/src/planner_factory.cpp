@@ -2,6 +2,7 @@
 
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/config/ini_file.h"
+#include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/pf_rrtstar.h"
 #include "pe_rrtstar/ompl/pro_rrtstar.h"
@@ -30,9 +31,11 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 // PrevMap's internal checker takes the body and map of the space's checker unless the
-// context gives a map.
+// context gives a map. Its grid is built from the estimates at its own cell centres: from
+// a lattice's inner estimator, not from the lattice's nodes.
 ompl::base::PlannerPtr allocatePrevMap(const ompl::base::SpaceInformationPtr& si,
-                                       const std::shared_ptr<const TerrainEstimator>& estimator, PrevMapOptions options) {
+                                       std::shared_ptr<const TerrainEstimator> estimator, PrevMapOptions options) {
+  if (const auto* lattice = dynamic_cast<const LatticeTerrainEstimator*>(estimator.get())) estimator = lattice->inner();
   const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si->getStateValidityChecker());
   if (!options.map && checker) {
     options.body = checker->body();

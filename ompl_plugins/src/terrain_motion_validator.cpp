@@ -120,7 +120,7 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
     : ompl::base::MotionValidator(si),
       checker_(std::move(checker)),
       resolution_(resolution),
-      side_(resolution * std::sqrt(2.0)) {
+      side_(latticeSideFor(resolution)) {
   if (!checker_) throw InputError("terrain motion validator: the checker is null");
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("terrain motion validator: resolution must be finite and > 0 m (got " +

@@ -4,7 +4,9 @@
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/estimator_parameters.h"
+#include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
+#include "pe_rrtstar/ompl/terrain_motion_validator.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/scene/scene.h"
 
@@ -31,19 +33,34 @@ void validateInputs(const TerrainProblemInputs& in) {
   if (!in.lower.allFinite() || !in.upper.allFinite() || !(in.lower.array() < in.upper.array()).all())
     throw InputError(in.origin + ": the planning bounds " + point(in.lower) + " – " + point(in.upper) +
                      " have no area");
+  if (!std::isfinite(in.motion_resolution) || !(in.motion_resolution > 0.0))
+    throw InputError(in.origin + ": the motion resolution must be finite and > 0 m (got " +
+                     formatShortest(in.motion_resolution) + ")");
   if (!std::isfinite(in.threshold) || !(in.threshold > 0.0))
     throw InputError(in.origin + ": the goal threshold must be finite and > 0 m (got " + formatShortest(in.threshold) +
                      ")");
 }
 
-// Start and goal must lie in the bounds and be traversable there: a clear error beats a
-// planner that silently finds nothing.
-void checkEndpoint(const char* what, const Eigen::Vector2d& p, const TerrainProblemInputs& in) {
-  const std::string where = in.origin + ": the " + what + " " + point(p);
+// The estimator the checker, objective and terrain planners read.
+std::shared_ptr<const TerrainEstimator> problemEstimator(const TerrainProblemInputs& in) {
+  if (!in.terrain_on_lattice) return in.estimator;
+  return std::make_shared<LatticeTerrainEstimator>(in.estimator,
+                                                   TerrainMotionValidator::latticeSideFor(in.motion_resolution));
+}
+
+// Start and goal must lie in the bounds and be traversable there, as `estimator` reads
+// them: a clear error beats a planner that silently finds nothing.
+void checkEndpoint(const char* what, const Eigen::Vector2d& p, const TerrainProblemInputs& in,
+                   const TerrainEstimator& estimator) {
+  std::string where = in.origin + ": the " + what + " " + point(p);
   if (!p.allFinite() || (p.array() < in.lower.array()).any() || (p.array() > in.upper.array()).any())
     throw InputError(where + " lies outside the planning bounds " + point(in.lower) + " – " + point(in.upper));
   if (!in.check_endpoint_terrain) return;
-  const TerrainEstimate e = in.estimator->estimate(p.x(), p.y());
+  if (const auto* lattice = dynamic_cast<const LatticeTerrainEstimator*>(&estimator)) {
+    const Eigen::Vector2d node = lattice->nodeOf(p.x(), p.y());
+    where += " (read at its terrain lattice node " + point(node) + ")";
+  }
+  const TerrainEstimate e = estimator.estimate(p.x(), p.y());
   if (!e.has_surface) throw InputError(where + " has no surface in the map");
   if (e.obstacle) throw InputError(where + " is on an obstacle");
   if (e.traversability >= 1.0)
@@ -75,13 +92,14 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   TerrainProblem p;
   p.si = std::make_shared<ompl::base::SpaceInformation>(makePlanarStateSpace(in.lower, in.upper));
   p.obstacles = std::make_shared<ObstacleSet>();
-  installTerrainChecking(p.si, in.estimator, p.obstacles, in.body, in.map, in.motion_resolution);
+  const std::shared_ptr<const TerrainEstimator> estimator = problemEstimator(in);
+  installTerrainChecking(p.si, estimator, p.obstacles, in.body, in.map, in.motion_resolution);
   p.si->setup();
-  checkEndpoint("start", in.start, in);
-  checkEndpoint("goal", in.goal, in);
-  p.objective = std::make_shared<TraversabilityObjective>(p.si, in.estimator);
+  checkEndpoint("start", in.start, in, *estimator);
+  checkEndpoint("goal", in.goal, in, *estimator);
+  p.objective = std::make_shared<TraversabilityObjective>(p.si, estimator);
   p.pdef = makeDefinition(in, p.si, p.objective);
-  p.planner_context.estimator = in.estimator;
+  p.planner_context.estimator = estimator;
   p.planner_context.obstacles = p.obstacles;
   p.planner_context.prev_map.map = in.map;
   p.planner_context.prev_map.body = in.body;

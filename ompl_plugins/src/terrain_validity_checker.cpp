@@ -31,14 +31,6 @@ Eigen::Vector3d supportNormal(const TerrainEstimate& e) {
   return normalFromRollPitch(RollPitch{e.support.roll, e.support.pitch});
 }
 
-// `e` moved to `p` along its S-Plane: the same plane, its height taken at p.
-TerrainEstimate onSupportAt(TerrainEstimate e, const Eigen::Vector2d& p) {
-  e.support.z += gradientFromNormal(supportNormal(e)).dot(p - Eigen::Vector2d(e.x, e.y));
-  e.x = p.x();
-  e.y = p.y();
-  return e;
-}
-
 // Orientation of the body on the plane: REP-103 roll/pitch at yaw 0, then the heading as a
 // rotation about the plane's normal (so the body's z axis stays the normal).
 Eigen::Matrix3d bodyRotation(const TerrainEstimate& e, double yaw) {
@@ -191,7 +183,7 @@ TerrainValidityChecker::LocalPoints TerrainValidityChecker::rigidPointsNear(cons
 bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node, const Eigen::Vector2d& at,
                                                      const double* yaws, std::size_t count, double reach) const {
   if (!rigid_cache_ || !std::isfinite(reach) || !((at - Eigen::Vector2d(node.x, node.y)).norm() <= reach))
-    return bodyCollides(onSupportAt(node, at), yaws, count);
+    return bodyCollides(movedAlongSupport(node, at.x(), at.y()), yaws, count);
   if (!checksBody()) return false;
   const LocalPoints near = rigidPointsNear(node, reach);
   if (!near) return false;  // the common case: no estimate is posed, no point filtered
@@ -204,7 +196,7 @@ bool TerrainValidityChecker::bodyCollidesOnNodePlane(const TerrainEstimate& node
     const float dx = local.x() - x, dy = local.y() - y;
     if (dx * dx + dy * dy <= r * r) rigid.push_back(map_->toInput(local));
   }
-  return collidesWith(onSupportAt(node, at), rigid, yaws, count);
+  return collidesWith(movedAlongSupport(node, at.x(), at.y()), rigid, yaws, count);
 }
 
 bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const std::vector<double>& yaws) const {

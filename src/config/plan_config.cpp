@@ -33,6 +33,12 @@ double nonNegative(const IniEntry& e) {
   return v;
 }
 
+bool boolean(const IniEntry& e) {
+  if (e.value == "true" || e.value == "1") return true;
+  if (e.value == "false" || e.value == "0") return false;
+  throwEntryError(e, "not a boolean (true, false, 1 or 0)");
+}
+
 std::uint64_t count(const IniEntry& e) {
   const double v = number(e);
   if (v < 0.0 || v != std::floor(v) || v > 1e15) throwEntryError(e, "not a non-negative integer");
@@ -70,12 +76,13 @@ void readProblem(PlanConfig& c) {
     else if (k == "goal.x") p.goal.x() = number(*e);
     else if (k == "goal.y") p.goal.y() = number(*e);
     else if (k == "threshold") p.threshold = positive(*e);
+    else if (k == "terrain_lattice") p.terrain_lattice = boolean(*e);
     else if (k == "bounds.low.x") low.x() = number(*e);
     else if (k == "bounds.low.y") low.y() = number(*e);
     else if (k == "bounds.high.x") high.x() = number(*e);
     else if (k == "bounds.high.y") high.y() = number(*e);
     else throwEntryError(*e, "unknown key in [problem] (map, trajectory, start.x, start.y, goal.x, goal.y, threshold, "
-                             "bounds.low.x, bounds.low.y, bounds.high.x, bounds.high.y)");
+                             "terrain_lattice, bounds.low.x, bounds.low.y, bounds.high.x, bounds.high.y)");
   }
   for (const char* k : {"map", "trajectory", "start.x", "start.y", "goal.x", "goal.y"}) required(f, "problem", k);
   const int given = (low.array() == low.array()).count() + (high.array() == high.array()).count();

@@ -4,4 +4,5 @@ target_sources(pe_rrtstar_core PRIVATE
   estimator_parameters.cpp
   proprioception.cpp
   external_perception.cpp
-  splane_estimator.cpp)
+  splane_estimator.cpp
+  lattice_terrain_estimator.cpp)

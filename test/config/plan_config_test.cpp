@@ -36,6 +36,7 @@ TEST(PlanConfig, ReadsEverySectionAndResolvesPaths) {
   EXPECT_EQ(c.problem.trajectory, "/abs/trajectory.tum");
   EXPECT_EQ(c.problem.start, Eigen::Vector2d(1.0, -2.5));
   EXPECT_DOUBLE_EQ(c.problem.threshold, 0.5);
+  EXPECT_FALSE(c.problem.terrain_lattice);  // the default
   EXPECT_FALSE(c.problem.bounds_low.has_value());
   EXPECT_EQ(c.planner.name, "PFRRTstar");
   EXPECT_DOUBLE_EQ(c.planner.time_limit, 2.0);
@@ -62,6 +63,11 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   EXPECT_DOUBLE_EQ(c.robot.padding, 0.0);
   EXPECT_DOUBLE_EQ(c.problem.goal.x(), -4.0);
   EXPECT_NE(errorOf(path, {"estimator.base_hieght=0.3"}).find("--set"), std::string::npos);
+  EXPECT_FALSE(PlanConfig::read(path, {"problem.terrain_lattice=false"}).problem.terrain_lattice);
+  EXPECT_TRUE(PlanConfig::read(path, {"problem.terrain_lattice=1"}).problem.terrain_lattice);
+  const std::string bad = errorOf(path, {"problem.terrain_lattice=yes"});
+  EXPECT_NE(bad.find("terrain_lattice"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("not a boolean (true, false, 1 or 0)"), std::string::npos) << bad;
 }
 
 TEST(PlanConfig, UnknownSectionsKeysAndBadValuesNameFileLineAndKey) {

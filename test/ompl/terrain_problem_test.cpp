@@ -4,6 +4,9 @@
 
 #include "analytic_terrain.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
+#include "pe_rrtstar/ompl/prev_map_rrtstar.h"
+#include "pe_rrtstar/ompl/terrain_motion_validator.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include <gtest/gtest.h>
@@ -68,15 +71,50 @@ TEST(TerrainProblem, WiresSpaceCheckerGoalObjectiveAndContext) {
   ASSERT_TRUE(checker);
   EXPECT_EQ(checker->obstacles(), p.obstacles);  // shared with the planner through the context
   EXPECT_EQ(checker->estimator(), in.estimator);
+  EXPECT_EQ(p.objective->estimator(), in.estimator);
   ASSERT_EQ(p.pdef->getStartStateCount(), 1u);
   EXPECT_DOUBLE_EQ(p.pdef->getStartState(0)->as<ompl::base::RealVectorStateSpace::StateType>()->values[0], 1.0);
   const auto* goal = p.pdef->getGoal()->as<ompl::base::GoalState>();
   EXPECT_DOUBLE_EQ(goal->getThreshold(), 0.3);
   EXPECT_DOUBLE_EQ(goal->getState()->as<ompl::base::RealVectorStateSpace::StateType>()->values[1], 5.5);
   EXPECT_EQ(p.pdef->getOptimizationObjective(), p.objective);
-  EXPECT_EQ(p.planner_context.estimator, in.estimator);
+  EXPECT_EQ(p.planner_context.estimator, checker->estimator());
   EXPECT_EQ(p.planner_context.obstacles, p.obstacles);
   EXPECT_DOUBLE_EQ(p.planner_context.prev_map.motion_resolution, 0.05);
+
+}
+
+// terrain_on_lattice: one LatticeTerrainEstimator on the motion validator's lattice for
+// the checker, the objective and the planner.
+TEST(TerrainProblem, TerrainOnTheLatticeWiresOneLatticeEstimator) {
+  auto in = inputsOn(test::wallTerrain());
+  in.terrain_on_lattice = true;
+  const auto p = makeTerrainProblem(in);
+  const auto checker =
+      std::dynamic_pointer_cast<const ompl_layer::TerrainValidityChecker>(p.si->getStateValidityChecker());
+  ASSERT_TRUE(checker);
+  const auto* lattice = dynamic_cast<const LatticeTerrainEstimator*>(checker->estimator().get());
+  ASSERT_NE(lattice, nullptr);
+  EXPECT_EQ(lattice->inner(), in.estimator);
+  EXPECT_DOUBLE_EQ(lattice->side(), 0.05 * std::sqrt(2.0));
+  const auto* validator = dynamic_cast<const ompl_layer::TerrainMotionValidator*>(p.si->getMotionValidator().get());
+  ASSERT_NE(validator, nullptr);
+  EXPECT_EQ(lattice->side(), validator->latticeSide());
+  EXPECT_EQ(p.objective->estimator(), checker->estimator());
+  EXPECT_EQ(p.planner_context.estimator, checker->estimator());
+  // PrevMap builds its grid from the inner estimator, and a PE-RRT* solves on the lattice.
+  const auto prev_map = std::dynamic_pointer_cast<ompl_layer::PrevMapRRTstar>(
+      ompl_layer::allocatePlanner("PrevMapRRTstar", p.si, p.planner_context));
+  ASSERT_TRUE(prev_map);
+  EXPECT_EQ(prev_map->estimator(), in.estimator);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(1);
+  const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
+  planner->setProblemDefinition(p.pdef);
+  planner->setup();
+  unsigned n = 0;
+  const ompl::base::PlannerTerminationCondition ptc([&n] { return ++n > 6000; });
+  EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
 }
 
 TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
@@ -121,8 +159,16 @@ TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
   in = inputsOn(terrain);
   in.goal = {5.0, 2.0};  // inside a disc of the wall
   expectError(in, {"the goal (5, 2) is on an obstacle"});
+  in.terrain_on_lattice = true;
+  expectError(in, {"the goal (5, 2) (read at its terrain lattice node (", ")) is on an obstacle"});
   in.check_endpoint_terrain = false;  // left to the planner
   EXPECT_EQ(errorOf(in), "");
+
+  for (const double r : {0.0, -0.1, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    in = inputsOn(terrain);
+    in.motion_resolution = r;
+    expectError(in, {"the motion resolution must be finite and > 0 m (got "});
+  }
 
   in = inputsOn(terrain);
   in.body.length = -1.0;

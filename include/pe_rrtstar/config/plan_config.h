@@ -29,6 +29,9 @@ struct ProblemConfig {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double threshold = 0.3;         ///< Goal radius, m.
+  /// True: vertices read the terrain at their lattice node, as edge points do
+  /// (TerrainProblemInputs::terrain_on_lattice); false: each is estimated where it is.
+  bool terrain_lattice = false;
   /// Planning bounds; unset: the map's bounding box less the plane radius.
   std::optional<Eigen::Vector2d> bounds_low, bounds_high;
 };

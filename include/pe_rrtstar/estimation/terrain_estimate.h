@@ -44,6 +44,11 @@ struct TerrainEstimate {
   bool traversable() const { return has_surface && !obstacle && traversability < 1.0; }
 };
 
+/// `e` moved to (x, y) along its S-Plane: the same plane, its height taken at (x, y), and
+/// x, y set to the query; every other field is e's. For an estimate without a surface only
+/// x and y change.
+TerrainEstimate movedAlongSupport(TerrainEstimate e, double x, double y);
+
 /// Estimates the terrain at 2D locations. Implementations are thread-safe: estimate() may
 /// be called concurrently from several threads.
 class TerrainEstimator {

@@ -60,6 +60,8 @@ class PrevMapRRTstar : public ompl::base::Planner {
   void setRewireFactor(double factor);
   double getRewireFactor() const { return rewire_factor_; }
 
+  /// The estimator the grid is built from.
+  const std::shared_ptr<const TerrainEstimator>& estimator() const { return estimator_; }
   /// The prebuilt grid (null before the first solve()).
   const std::shared_ptr<GridTerrainEstimator>& grid() const { return grid_; }
 

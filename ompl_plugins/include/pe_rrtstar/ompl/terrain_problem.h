@@ -41,6 +41,13 @@ struct TerrainProblemInputs {
   /// False leaves it to the planner, which then finds nothing: for comparing baselines
   /// whose view of the terrain may reject an endpoint (a failed run, not bad input).
   bool check_endpoint_terrain = true;
+  /// False (the default): each tree vertex is estimated where it is, as the edge cost
+  /// d/(1−τ) of the child state asks. True: the checker, the objective and the planner read
+  /// the terrain on the motion validator's lattice (LatticeTerrainEstimator over
+  /// `estimator`), so a vertex takes the estimate of its cell's node as its edges' points
+  /// do: no estimate of its own, but a coarser τ to optimise (docs/benchmarks.md measures
+  /// both). PrevMapRRTstar's grid is built from `estimator` either way.
+  bool terrain_on_lattice = false;
   /// Prefixes every error about the inputs (e.g. the configuration file naming them).
   std::string origin = "terrain problem";
 };
@@ -51,14 +58,17 @@ struct TerrainProblem {
   ompl::base::SpaceInformationPtr si;  ///< Set up, with the terrain checker and motion validator.
   ompl::base::ProblemDefinitionPtr pdef;  ///< Start, GoalState with threshold, objective.
   std::shared_ptr<ObstacleSet> obstacles;  ///< Shared by the checker and the planner.
-  std::shared_ptr<TraversabilityObjective> objective;  ///< d/(1−τ) with the inputs' estimator.
+  /// d/(1−τ) with the problem's estimator: the inputs' one, on the lattice if
+  /// terrain_on_lattice (the checker's and planner_context's too).
+  std::shared_ptr<TraversabilityObjective> objective;
   PlannerContext planner_context;  ///< Estimator, obstacles and PrevMap's map/body/resolution.
 };
 
 /// Builds the bounded planar space, installs terrain checking (installTerrainChecking),
-/// sets the space up, checks the endpoints and builds the problem definition.
+/// sets the space up, checks the endpoints (as the problem's estimator reads them) and
+/// builds the problem definition.
 /// \throws InputError (message starting with `origin`) for a null estimator, a box without
-///         area, a non-positive or non-finite threshold, a start or goal outside the box, or
+///         area, a non-positive or non-finite threshold or motion resolution, a start or goal outside the box, or
 ///         (with check_endpoint_terrain) one with no surface, on an obstacle or with τ >= 1
 ///         (a planner would silently find nothing); installTerrainChecking's errors for
 ///         invalid body options.
