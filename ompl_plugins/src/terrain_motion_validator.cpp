@@ -1,6 +1,7 @@
 #include "pe_rrtstar/ompl/terrain_motion_validator.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -120,7 +121,7 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
     : ompl::base::MotionValidator(si),
       checker_(std::move(checker)),
       resolution_(resolution),
-      side_(latticeSideFor(resolution)) {
+      side_(LatticeTerrainEstimator::sideForResolution(resolution)) {
   if (!checker_) throw InputError("terrain motion validator: the checker is null");
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("terrain motion validator: resolution must be finite and > 0 m (got " +

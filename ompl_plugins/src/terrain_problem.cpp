@@ -6,7 +6,6 @@
 #include "pe_rrtstar/estimation/estimator_parameters.h"
 #include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
-#include "pe_rrtstar/ompl/terrain_motion_validator.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/scene/scene.h"
 
@@ -45,7 +44,7 @@ void validateInputs(const TerrainProblemInputs& in) {
 std::shared_ptr<const TerrainEstimator> problemEstimator(const TerrainProblemInputs& in) {
   if (!in.terrain_on_lattice) return in.estimator;
   return std::make_shared<LatticeTerrainEstimator>(in.estimator,
-                                                   TerrainMotionValidator::latticeSideFor(in.motion_resolution));
+                                                   LatticeTerrainEstimator::sideForResolution(in.motion_resolution));
 }
 
 // Start and goal must lie in the bounds and be traversable there, as `estimator` reads

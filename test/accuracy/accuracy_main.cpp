@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
               "| --- | --- | --- | --- | --- | --- | --- |\n");
   std::vector<std::string> obstacle_rows;
   for (const auto& preset : presets) {
-    std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near;
+    std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
     std::size_t trunk_q = 0, trunk_f = 0, grass_q = 0, grass_f = 0;
     double seconds = 0.0;
     for (int s = first_seed; s < first_seed + seeds; ++s) {
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
       pro_far.push_back(a.pro_far);
       pe_near.push_back(a.pe_near);
       pro_near.push_back(a.pro_near);
+      pe_lattice_far.push_back(a.pe_lattice_far);
       trunk_q += a.trunk_queries;
       trunk_f += a.trunk_flagged;
       grass_q += a.grass_queries;
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
     row(preset.c_str(), "pro, ≤ 10 m", study::pool(pro_far));
     row(preset.c_str(), "pe, ≤ 2 m", study::pool(pe_near));
     row(preset.c_str(), "pro, ≤ 2 m", study::pool(pro_near));
+    row(preset.c_str(), "pe on the lattice, ≤ 10 m", study::pool(pe_lattice_far));
     char buf[256];
     std::snprintf(buf, sizeof buf, "| %s | %zu / %zu (%.1f%%) | %zu / %zu | %.1f µs |", preset.c_str(), trunk_f, trunk_q,
                   trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,

@@ -1,6 +1,7 @@
 #include "accuracy_study.h"
 
 #include "pe_rrtstar/common/random.h"
+#include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/scene/scene.h"
 
@@ -66,11 +67,15 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   const SPlaneEstimator pf(map, scene.trajectory, forMode(base, EstimatorMode::kPf, scene));
   const SPlaneEstimator pro(nullptr, scene.trajectory, forMode(base, EstimatorMode::kPro, scene));
   const double r = pe.parameters().surf.radius;
+  // Its own pe estimator, so that its nodes' estimates do not warm pe's timed cache.
+  const LatticeTerrainEstimator pe_lattice(
+      std::make_shared<const SPlaneEstimator>(map, scene.trajectory, forMode(base, EstimatorMode::kPe, scene)),
+      LatticeTerrainEstimator::sideForResolution(r));
 
   SceneAccuracy out;
   out.preset = preset;
   out.seed = seed;
-  Accumulator pe_far, pf_far, pro_far, pe_near, pro_near;
+  Accumulator pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
   double seconds = 0.0;
   SplitMix64 rng(mixSeed(seed, 0xACC));
   const Eigen::Vector2d lo = scene.lower.array() + 0.5, hi = scene.upper.array() - 0.5;
@@ -88,6 +93,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
     pe_far.add(e, truth);
     pf_far.add(pf.estimate(p.x(), p.y()), truth);
     pro_far.add(pro.estimate(p.x(), p.y()), truth);
+    pe_lattice_far.add(pe_lattice.estimate(p.x(), p.y()), truth);
     if (d <= 2.0) {
       pe_near.add(e, truth);
       pro_near.add(pro.estimate(p.x(), p.y()), truth);
@@ -110,6 +116,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   out.pf_far = pf_far.result();
   out.pro_far = pro_far.result();
   out.pe_near = pe_near.result();
+  out.pe_lattice_far = pe_lattice_far.result();
   out.pro_near = pro_near.result();
   out.estimate_seconds = seconds;
   return out;

@@ -25,6 +25,9 @@ struct SceneAccuracy {
   std::uint64_t seed = 0;
   ModeErrors pe_far, pf_far, pro_far;     ///< Under vegetation, within 10 m of the drive.
   ModeErrors pe_near, pro_near;           ///< Under vegetation, within 2 m of the drive.
+  /// pe read on the plane radius's terrain lattice (LatticeTerrainEstimator), at pe_far's
+  /// points: what a tree vertex sees with terrain_on_lattice.
+  ModeErrors pe_lattice_far;
   std::size_t trunk_queries = 0;          ///< Inside a trunk or within plane_radius of it.
   std::size_t trunk_flagged = 0;          ///< ... flagged as obstacle or without surface.
   std::size_t grass_queries = 0;          ///< Grass ≤ 0.25 m, no obstacle or bush in the disc.

@@ -55,7 +55,8 @@ class TiltedPlane : public TerrainEstimator {
 
 TEST(LatticeTerrainEstimator, AnswersWithTheNodesEstimateMovedAlongItsPlane) {
   const auto plane = std::make_shared<TiltedPlane>();
-  const double side = 0.15 * std::sqrt(2.0);
+  const double side = LatticeTerrainEstimator::sideForResolution(0.15);
+  EXPECT_DOUBLE_EQ(side, 0.15 * std::sqrt(2.0));  // cells' corners 0.15 m from their node
   const LatticeTerrainEstimator lattice(plane, side);
   SplitMix64 rng(3);
   for (int i = 0; i < 500; ++i) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <memory>
 
 namespace pe_rrtstar {
@@ -30,6 +31,9 @@ class LatticeTerrainEstimator : public TerrainEstimator {
   Eigen::Vector2d nodeOf(double x, double y) const;
 
   double side() const { return side_; }
+  /// √2·resolution: the side of the coarsest square lattice whose every point lies within
+  /// `resolution` metres of its cell's node (TerrainMotionValidator's lattice).
+  static double sideForResolution(double resolution) { return resolution * std::sqrt(2.0); }
   const std::shared_ptr<const TerrainEstimator>& inner() const { return inner_; }
 
  private:

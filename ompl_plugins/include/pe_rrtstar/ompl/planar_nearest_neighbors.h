@@ -77,10 +77,9 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
 
   T nearest(const T& data) const override {
-    std::vector<T> one;
-    nearestK(data, 1, one);
-    if (one.empty()) throw ompl::Exception("PlanarNearestNeighbors: no elements to search");
-    return one.front();
+    nearestK(data, 1, one_);
+    if (one_.empty()) throw ompl::Exception("PlanarNearestNeighbors: no elements to search");
+    return one_.front();
   }
 
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
@@ -239,6 +238,7 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
   std::size_t size_ = 0;
   std::size_t built_for_ = 0;  // size_ at the last rebuild
   mutable std::vector<std::pair<double, T>> heap_;  // nearestK's / nearestR's scratch
+  mutable std::vector<T> one_;                      // nearest()'s, kept: no allocation a call
 };
 
 }  // namespace pe_rrtstar::ompl_layer

@@ -8,7 +8,6 @@
 
 #include <Eigen/Core>
 
-#include <cmath>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -44,11 +43,9 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
   double resolution() const { return resolution_; }
-  /// Side of the terrain lattice, √2·resolution metres; node (i, j) is at (i·side, j·side).
+  /// Side of the terrain lattice, LatticeTerrainEstimator::sideForResolution(resolution)
+  /// = √2·resolution metres; node (i, j) is at (i·side, j·side).
   double latticeSide() const { return side_; }
-  /// The lattice side of a validator of `resolution` metres: every point of a cell lies
-  /// within `resolution` of its node.
-  static double latticeSideFor(double resolution) { return resolution * std::sqrt(2.0); }
 
   /// A lattice cell a segment crosses: its node (input frame, metres) and the segment's
   /// parameter in [0, 1] where it enters the cell (0 for the first).
