@@ -67,6 +67,9 @@ class TreeHarness : public PERRTstar {
   }
   std::size_t purn(double x, double y) { return purnBranch({x, y}); }
   bool sampleNearPath(ompl::base::State* state) { return sampleNearBestPath(state); }
+  // The planner's own sampling stream: ompl::RNG::setSeed comes too late once the fixture
+  // has built the planner (OMPL warns, and the draws are then the clock's).
+  void seedSampling(std::uint32_t seed) { rng_.setLocalSeed(seed); }
 
   std::vector<Motion*> live() const {
     std::vector<Motion*> out;
@@ -191,7 +194,7 @@ TEST_F(PurnBranch, RemovesAMotionWhoseEdgeCrossesTheDisc) {
 // Path-biased samples: within path_bias_radius of the best path, uniform along its length
 // (segments of 2 m and 6 m: a quarter of the samples nearest the first), inside the bounds.
 TEST_F(PurnBranch, PathBiasedSamplesLieAroundTheBestPathUniformlyAlongIt) {
-  ompl::RNG::setSeed(11);
+  planner->seedSampling(11);
   planner->setPathBiasRadius(0.5);
   TreeHarness::Motion* start = planner->addStart(1.0, 0.2);
   TreeHarness::Motion* corner = planner->addChild(start, 3.0, 0.2);
@@ -221,7 +224,7 @@ TEST_F(PurnBranch, PathBiasedSamplesLieAroundTheBestPathUniformlyAlongIt) {
 // The planner keeps the best path between samples: once a cheaper goal branch becomes the
 // best path, the samples follow it and no longer the old one.
 TEST_F(PurnBranch, PathBiasedSamplesFollowTheBestPathWhenItChanges) {
-  ompl::RNG::setSeed(12);
+  planner->seedSampling(12);
   planner->setPathBiasRadius(0.5);
   TreeHarness::Motion* start = planner->addStart(1.0, 5.0);
   TreeHarness::Motion* corner = planner->addChild(start, 5.0, 8.0);
