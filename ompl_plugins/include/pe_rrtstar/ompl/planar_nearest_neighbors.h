@@ -98,11 +98,9 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
           const double d2 = (e.p - q).squaredNorm();
           if (best.size() < k) {
             best.emplace_back(d2, e.data);
-            std::push_heap(best.begin(), best.end(), worse);
+            if (best.size() == k) std::make_heap(best.begin(), best.end(), worse);
           } else if (d2 < best.front().first) {
-            std::pop_heap(best.begin(), best.end(), worse);
-            best.back() = {d2, e.data};
-            std::push_heap(best.begin(), best.end(), worse);
+            replaceFarthest(best, {d2, e.data});
           }
         }
       });
@@ -111,6 +109,7 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
       const double unseen = distanceOutsideSquare(q, qx, qy, ring);
       if (best.size() == k && unseen > 0.0 && best.front().first <= unseen * unseen) break;
     }
+    if (best.size() < k) std::make_heap(best.begin(), best.end(), worse);  // fewer than k stored
     std::sort_heap(best.begin(), best.end(), worse);
     nbh.reserve(best.size());
     for (const auto& b : best) nbh.push_back(b.second);
@@ -151,6 +150,20 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
     T data;
     Eigen::Vector2d p;
   };
+
+  // Replaces the max-heap's top, its farthest element, by the nearer `entry` and restores
+  // the heap by one sift down (std::pop_heap then std::push_heap would sift twice).
+  static void replaceFarthest(std::vector<std::pair<double, T>>& heap, std::pair<double, T> entry) {
+    const std::size_t n = heap.size();
+    std::size_t i = 0;
+    for (std::size_t child = 1; child < n; child = 2 * i + 1) {
+      if (child + 1 < n && heap[child + 1].first > heap[child].first) ++child;
+      if (!(heap[child].first > entry.first)) break;
+      heap[i] = std::move(heap[child]);
+      i = child;
+    }
+    heap[i] = std::move(entry);
+  }
 
   bool inside(const Eigen::Vector2d& p) const {
     return p.x() >= lower_.x() && p.y() >= lower_.y() && p.x() < upper_.x() && p.y() < upper_.y();
