@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 namespace pe_rrtstar {
@@ -30,6 +31,14 @@ std::vector<Eigen::Vector3f> bruteForce(const std::vector<Eigen::Vector3f>& pts,
   return out;
 }
 
+// A query disc (x, y, r) around and beyond randomPoints(…, 10, …)'s 10 m × 5 m.
+std::tuple<float, float, float> randomDisc(SplitMix64& rng) {
+  const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
+  const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
+  const float r = static_cast<float>(rng.uniform() * 0.8);
+  return {x, y, r};
+}
+
 void sortPoints(std::vector<Eigen::Vector3f>& v) {
   std::sort(v.begin(), v.end(), [](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
@@ -43,9 +52,8 @@ TEST(GridIndex2D, RadiusQueryEqualsBruteForce) {
     ASSERT_EQ(index.size(), pts.size());
     SplitMix64 rng(99);
     for (int q = 0; q < 200; ++q) {
-      const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
-      const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
-      const float r = static_cast<float>(rng.uniform() * 0.8);
+      float x, y, r;
+      std::tie(x, y, r) = randomDisc(rng);
       std::vector<Eigen::Vector3f> got;
       index.radiusQuery(x, y, r, got);
       auto want = bruteForce(pts, x, y, r);
@@ -66,9 +74,8 @@ TEST(GridIndex2D, QueryAboveACellFloorIsConservative) {
     SplitMix64 rng(5);
     std::size_t touched = 0, in_discs = 0;
     for (int q = 0; q < 200; ++q) {
-      const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
-      const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
-      const float r = static_cast<float>(rng.uniform() * 0.8);
+      float x, y, r;
+      std::tie(x, y, r) = randomDisc(rng);
       const double z_cut = rng.uniform(), slope = rng.uniform() - 0.5;
       // The plane z = z_cut + slope (px − x); its lowest height over a box is at a corner.
       const auto plane = [&](double px) { return z_cut + slope * (px - x); };
@@ -159,9 +166,8 @@ TEST(GridIndex2D, RowSpansCoverTheDiscInIndexOrder) {
     const float slack = static_cast<float>(std::sqrt(2.0) * index.cellSize()) + 1e-4f;
     SplitMix64 rng(17);
     for (int q = 0; q < 200; ++q) {
-      const float x = static_cast<float>(rng.uniform() * 12.0 - 1.0);
-      const float y = static_cast<float>(rng.uniform() * 7.0 - 1.0);
-      const float r = static_cast<float>(rng.uniform() * 0.8);
+      float x, y, r;
+      std::tie(x, y, r) = randomDisc(rng);
       std::vector<Eigen::Vector3f> in_disc;
       const Eigen::Vector3f* previous_end = first;
       index.forEachRowSpan(x, y, r, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {

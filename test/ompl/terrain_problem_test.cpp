@@ -57,6 +57,17 @@ void expectError(const TerrainProblemInputs& in, const std::vector<std::string>&
   for (const auto& p : parts) EXPECT_NE(e.find(p), std::string::npos) << "want '" << p << "' in: " << e;
 }
 
+// A PE-RRT* allocated from the problem's context finds an exact path within 6000
+// termination checks.
+void expectPERRTstarSolves(const ompl_layer::TerrainProblem& p) {
+  const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
+  planner->setProblemDefinition(p.pdef);
+  planner->setup();
+  unsigned n = 0;
+  const ompl::base::PlannerTerminationCondition ptc([&n] { return ++n > 6000; });
+  EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
+}
+
 TEST(TerrainProblem, WiresSpaceCheckerGoalObjectiveAndContext) {
   const auto terrain = test::wallTerrain();
   const auto in = inputsOn(terrain);
@@ -109,12 +120,7 @@ TEST(TerrainProblem, TerrainOnTheLatticeWiresOneLatticeEstimator) {
   EXPECT_EQ(prev_map->estimator(), in.estimator);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(1);
-  const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
-  planner->setProblemDefinition(p.pdef);
-  planner->setup();
-  unsigned n = 0;
-  const ompl::base::PlannerTerminationCondition ptc([&n] { return ++n > 6000; });
-  EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
+  expectPERRTstarSolves(p);
 }
 
 TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
@@ -122,12 +128,7 @@ TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
   // Seeded: unseeded, one full ctest run ended without a path (0 of 25 repeats alone did).
   ompl::RNG::setSeed(1);
   const auto p = makeTerrainProblem(inputsOn(test::wallTerrain()));
-  const auto planner = ompl_layer::allocatePlanner("PERRTstar", p.si, p.planner_context);
-  planner->setProblemDefinition(p.pdef);
-  planner->setup();
-  unsigned n = 0;
-  const ompl::base::PlannerTerminationCondition ptc([&n] { return ++n > 6000; });
-  EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
+  expectPERRTstarSolves(p);
 }
 
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
