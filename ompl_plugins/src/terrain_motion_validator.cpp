@@ -129,13 +129,17 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
 }
 
 // The lattice's cells, walked in the order the segment enters them (Amanatides and Woo):
-// u = p/side + 1/2 has integer part the cell's index, and the segment crosses one cell
-// boundary at a time, |Δi| + |Δj| of them. At a corner both neighbours are visited in turn.
-// Once an axis has reached b's index only the other one steps, so rounding can neither skip
-// b's cell nor walk past it.
+// u = p/side + 1/2 (LatticeTerrainEstimator::cellCoordinate) has integer part the cell's
+// index, and the segment crosses one cell boundary at a time, |Δi| + |Δj| of them. At a
+// corner both neighbours are visited in turn. Once an axis has reached b's index only the
+// other one steps, so rounding can neither skip b's cell nor walk past it.
 std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCrossed(const Eigen::Vector2d& a,
                                                                                       const Eigen::Vector2d& b) const {
-  const Eigen::Vector2d ua = a / side_ + Eigen::Vector2d::Constant(0.5), ub = b / side_ + Eigen::Vector2d::Constant(0.5);
+  const auto cellCoordinates = [this](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d(LatticeTerrainEstimator::cellCoordinate(p.x(), side_),
+                           LatticeTerrainEstimator::cellCoordinate(p.y(), side_));
+  };
+  const Eigen::Vector2d ua = cellCoordinates(a), ub = cellCoordinates(b);
   constexpr double kMaxCells = 1e8;  // per axis and in all: a segment of 21 000 km at 0.15 m
   if (!(ua.array().abs() < kMaxCells).all() || !(ub.array().abs() < kMaxCells).all() ||
       !((ub - ua).array().abs().sum() < kMaxCells))

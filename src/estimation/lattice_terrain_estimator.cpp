@@ -27,7 +27,7 @@ LatticeTerrainEstimator::LatticeTerrainEstimator(std::shared_ptr<const TerrainEs
 }
 
 Eigen::Vector2d LatticeTerrainEstimator::nodeOf(double x, double y) const {
-  return {std::floor(x / side_ + 0.5) * side_, std::floor(y / side_ + 0.5) * side_};
+  return {std::floor(cellCoordinate(x, side_)) * side_, std::floor(cellCoordinate(y, side_)) * side_};
 }
 
 TerrainEstimate LatticeTerrainEstimator::estimate(double x, double y) const {

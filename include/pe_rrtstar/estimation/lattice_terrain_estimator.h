@@ -26,9 +26,15 @@ class LatticeTerrainEstimator : public TerrainEstimator {
   /// the inner estimator as it is.
   TerrainEstimate estimate(double x, double y) const override;
 
-  /// The node of the cell holding (x, y): floor(v / side + 1/2)·side on each axis, so a
-  /// node's own coordinates map to themselves exactly.
+  /// The node of the cell holding (x, y): floor(cellCoordinate(v, side))·side on each axis,
+  /// so a node's own coordinates map to themselves exactly.
   Eigen::Vector2d nodeOf(double x, double y) const;
+
+  /// v / side + 1/2, for a coordinate v and a side in metres: the position in cells whose
+  /// floor is the index of the cell holding v, and whose node is that index times side. The
+  /// one definition nodeOf and TerrainMotionValidator's cell walk share, so that the two
+  /// name the same node to the bit (and share its cache entry).
+  static double cellCoordinate(double v, double side) { return v / side + 0.5; }
 
   double side() const { return side_; }
   /// √2·resolution: the side of the coarsest square lattice whose every point lies within
