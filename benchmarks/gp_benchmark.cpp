@@ -58,16 +58,23 @@ Trajectory trajectory(int first, int count) {
   return t;
 }
 
-void BM_MvGprColdFit(benchmark::State& state) {
-  const Trajectory t = trajectory(0, kN);
-  const GpFitOptions o;
+// Times fitMvGpr on `t` (warm-started from `warm` if given) and reports how many
+// likelihood evaluations the optimiser took.
+void timeMvGprFits(benchmark::State& state, const Trajectory& t, const GpFitOptions& o,
+                   const GpHyperparameters* warm = nullptr) {
   int evaluations = 0;
   for (auto _ : state) {
-    GpFitResult r = fitMvGpr(t.x, t.y, o);
+    GpFitResult r = fitMvGpr(t.x, t.y, o, warm);
     evaluations = r.evaluations;
     benchmark::DoNotOptimize(r);
   }
   state.counters["evaluations"] = evaluations;
+}
+
+void BM_MvGprColdFit(benchmark::State& state) {
+  const Trajectory t = trajectory(0, kN);
+  const GpFitOptions o;
+  timeMvGprFits(state, t, o);
 }
 BENCHMARK(BM_MvGprColdFit)->Unit(benchmark::kMillisecond);
 
@@ -76,13 +83,7 @@ void BM_MvGprColdFitJointOmega(benchmark::State& state) {
   const Trajectory t = trajectory(0, kN);
   GpFitOptions o;
   o.omega = GpOmegaEstimate::kJoint;
-  int evaluations = 0;
-  for (auto _ : state) {
-    GpFitResult r = fitMvGpr(t.x, t.y, o);
-    evaluations = r.evaluations;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["evaluations"] = evaluations;
+  timeMvGprFits(state, t, o);
 }
 BENCHMARK(BM_MvGprColdFitJointOmega)->Unit(benchmark::kMillisecond);
 
@@ -91,13 +92,7 @@ void BM_MvGprWarmRefit(benchmark::State& state) {
   const Trajectory before = trajectory(0, kN), after = trajectory(5, kN);
   const GpFitOptions o;
   const GpHyperparameters previous = fitMvGpr(before.x, before.y, o).model.hyperparameters();
-  int evaluations = 0;
-  for (auto _ : state) {
-    GpFitResult r = fitMvGpr(after.x, after.y, o, &previous);
-    evaluations = r.evaluations;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["evaluations"] = evaluations;
+  timeMvGprFits(state, after, o, &previous);
 }
 BENCHMARK(BM_MvGprWarmRefit)->Unit(benchmark::kMillisecond);
 
