@@ -15,6 +15,7 @@
 //            cache starts empty in every run);
 //   conv   = wall time until the best cost first came within 2% of that run's cost at the
 //            end of the run;
+//   lost   = how often the best cost rose: PurnBranch removed the best path;
 //   dense  = the returned path's d/(1−τ) with its edges cut into pieces of at most
 //            kDenseStep: the edge cost reads τ at the child only, so a long edge does not
 //            pay for the terrain it crosses; this is the cost of the same route if it did.
@@ -185,14 +186,24 @@ double bestCostOf(const ob::Planner& planner) {
   return it == props.end() ? kNaN : std::stod(it->second());
 }
 
-// The best-cost trace of one solve(): (seconds since the start, cost) at every change.
+// The best-cost trace of one solve(): (seconds since the start, cost) at every change from
+// the first solution on, rises included. The best cost of RRT* only falls; PE-RRT*'s rises
+// when PurnBranch removes the best path (a new obstacle within r_infl of it), to infinity
+// while no goal motion is left.
 struct Trace {
   std::vector<std::pair<double, double>> points;
+  unsigned losses = 0;  ///< how often the best cost rose
   double cost = kNaN;  ///< of the returned path, recomputed with the pe estimator
   double dense_cost = kNaN;  ///< the same with the path's edges cut at kDenseStep
   bool exact = false;
 
+  void record(double t, double c) {
+    if (std::isnan(c) || (points.empty() ? !std::isfinite(c) : c == points.back().second)) return;
+    if (!points.empty() && c > points.back().second) ++losses;
+    points.emplace_back(t, c);
+  }
   double firstSolution() const { return points.empty() ? kNaN : points.front().first; }
+  // The best cost when the run ended (infinite if its best path had just been removed).
   double finalCost() const { return points.empty() ? kNaN : points.back().second; }
   // First time the cost came within `ratio` of `target`.
   double timeToWithin(double target, double ratio) const {
@@ -217,8 +228,7 @@ Trace runTimed(const Problem& p, double seconds, const pe_rrtstar::TerrainEstima
     const double t = std::chrono::duration<double>(Clock::now() - t0).count();
     if (t - last_check >= 2e-4) {
       last_check = t;
-      const double c = bestCostOf(*p.planner);
-      if (std::isfinite(c) && (trace.points.empty() || c < trace.points.back().second)) trace.points.emplace_back(t, c);
+      trace.record(t, bestCostOf(*p.planner));
     }
     return t >= seconds || (max_iterations > 0 && iterationsOf(*p.planner) >= max_iterations);
   });
@@ -248,8 +258,10 @@ std::string ms(double seconds) {
 }
 
 void runAlone(const SceneInputs& in, const Options& o) {
-  std::cout << "PE-RRT* alone, " << o.time << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations  cpu  dense\n";
+  std::cout << "PE-RRT* alone, " << o.time
+            << " s per run (ms):\n  seed  first   conv   cost(5s)  iterations  cpu  dense  lost\n";
   std::vector<double> first, conv, dense;
+  unsigned runs_with_losses = 0;
   for (unsigned seed = 1; seed <= o.runs; ++seed) {
     const Problem p = makeProblem(in, "PERRTstar", o);
     if (o.warm_up > 0.0) {  // fills the estimator's caches; the tree and obstacles are forgotten
@@ -265,8 +277,9 @@ void runAlone(const SceneInputs& in, const Options& o) {
     std::cout << "  " << std::setw(4) << seed << " " << std::setw(6) << ms(first.back()) << " " << std::setw(6)
               << ms(conv.back()) << "  " << std::setw(8) << std::setprecision(4) << t.finalCost() << "  "
               << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "  dense " << std::setprecision(4)
-              << t.dense_cost << "\n";
+              << t.dense_cost << "  lost " << t.losses << "\n";
     dense.push_back(t.dense_cost);
+    runs_with_losses += t.losses > 0;
     if (o.trace) {
       std::cout << "        trace:";
       for (const auto& [time, cost] : t.points) std::cout << " " << ms(time) << ":" << std::setprecision(4) << cost;
@@ -274,7 +287,8 @@ void runAlone(const SceneInputs& in, const Options& o) {
     }
   }
   std::cout << "  median first solution " << ms(median(first)) << " ms, within 2% of the " << o.time << "-s cost "
-            << ms(median(conv)) << " ms, dense cost " << std::setprecision(4) << median(dense) << "\n";
+            << ms(median(conv)) << " ms, dense cost " << std::setprecision(4) << median(dense) << "; best path lost in "
+            << runs_with_losses << " of " << o.runs << " runs\n";
 }
 
 void runCompare(const SceneInputs& in, const Options& o) {
