@@ -205,8 +205,10 @@ struct Trace {
   double firstSolution() const { return points.empty() ? kNaN : points.front().first; }
   // The best cost when the run ended (infinite if its best path had just been removed).
   double finalCost() const { return points.empty() ? kNaN : points.back().second; }
-  // First time the cost came within `ratio` of `target`.
+  // First time the cost came within `ratio` of `target`; none for a target that is not
+  // finite (a run that ended with its best path just removed).
   double timeToWithin(double target, double ratio) const {
+    if (!std::isfinite(target)) return kNaN;
     for (const auto& [t, c] : points)
       if (c <= target * ratio) return t;
     return kNaN;
