@@ -192,15 +192,19 @@ double bestCostOf(const ob::Planner& planner) {
 // while no goal motion is left.
 struct Trace {
   std::vector<std::pair<double, double>> points;
-  unsigned losses = 0;  ///< how often the best cost rose
   double cost = kNaN;  ///< of the returned path, recomputed with the pe estimator
   double dense_cost = kNaN;  ///< the same with the path's edges cut at kDenseStep
   bool exact = false;
 
   void record(double t, double c) {
     if (std::isnan(c) || (points.empty() ? !std::isfinite(c) : c == points.back().second)) return;
-    if (!points.empty() && c > points.back().second) ++losses;
     points.emplace_back(t, c);
+  }
+  // How often the best cost rose.
+  unsigned losses() const {
+    unsigned n = 0;
+    for (std::size_t i = 1; i < points.size(); ++i) n += points[i].second > points[i - 1].second ? 1 : 0;
+    return n;
   }
   double firstSolution() const { return points.empty() ? kNaN : points.front().first; }
   // The best cost when the run ended (infinite if its best path had just been removed).
@@ -279,9 +283,9 @@ void runAlone(const SceneInputs& in, const Options& o) {
     std::cout << "  " << std::setw(4) << seed << " " << std::setw(6) << ms(first.back()) << " " << std::setw(6)
               << ms(conv.back()) << "  " << std::setw(8) << std::setprecision(4) << t.finalCost() << "  "
               << iterationsOf(*p.planner) << "  cpu " << ms(cpu) << "  dense " << std::setprecision(4)
-              << t.dense_cost << "  lost " << t.losses << "\n";
+              << t.dense_cost << "  lost " << t.losses() << "\n";
     dense.push_back(t.dense_cost);
-    runs_with_losses += t.losses > 0;
+    runs_with_losses += t.losses() > 0 ? 1 : 0;
     if (o.trace) {
       std::cout << "        trace:";
       for (const auto& [time, cost] : t.points) std::cout << " " << ms(time) << ":" << std::setprecision(4) << cost;
