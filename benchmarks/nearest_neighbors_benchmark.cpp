@@ -1,6 +1,8 @@
 // bench_nearest_neighbors: PE-RRT*'s planar grid against OMPL's GNAT (RRTstar's default),
-// on the queries RRT* makes: k nearest of a new sample (k = 40: RRT*'s k at about 20 000
-// motions in 2D) and the nearest one, over n motions uniform in a 30 m square.
+// on the queries RRT* makes: k nearest of a new sample and the nearest one, over n motions
+// uniform in a 30 m square. OMPL's RRT* asks for k = k_rrt·log n neighbours, k_rrt =
+// rewire_factor·2^(d+1)·e·(1 + 1/d): about 350 at 20 000 motions in 2D (rewire factor 1.1);
+// k = 40 is a small-k reference.
 
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/ompl/planar_nearest_neighbors.h"
@@ -36,7 +38,7 @@ std::unique_ptr<ompl::NearestNeighbors<const Item*>> make(bool grid) {
   return gnat;
 }
 
-// state.range(0): elements; state.range(1): 1 for the grid, 0 for GNAT.
+// state.range(0): elements; state.range(1): 1 for the grid, 0 for GNAT; state.range(2): k.
 void BM_NearestK(benchmark::State& state) {
   const auto items = uniformItems(static_cast<std::size_t>(state.range(0)), 3);
   const auto queries = uniformItems(4096, 5);
@@ -45,11 +47,11 @@ void BM_NearestK(benchmark::State& state) {
   std::vector<const Item*> out;
   std::size_t q = 0;
   for (auto _ : state) {
-    nn->nearestK(&queries[q++ % queries.size()], 40, out);
+    nn->nearestK(&queries[q++ % queries.size()], static_cast<std::size_t>(state.range(2)), out);
     benchmark::DoNotOptimize(out.data());
   }
 }
-BENCHMARK(BM_NearestK)->ArgNames({"n", "grid"})->ArgsProduct({{1000, 10000, 30000}, {0, 1}});
+BENCHMARK(BM_NearestK)->ArgNames({"n", "grid", "k"})->ArgsProduct({{1000, 10000, 30000}, {0, 1}, {40, 350}});
 
 void BM_Nearest(benchmark::State& state) {
   const auto items = uniformItems(static_cast<std::size_t>(state.range(0)), 3);

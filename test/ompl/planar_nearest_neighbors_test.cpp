@@ -69,7 +69,7 @@ TEST(PlanarNearestNeighbors, AgreesWithBruteForceUnderAddAndRemove) {
     for (const Eigen::Vector2d& at : {Eigen::Vector2d(rng.uniform() * 30.0 - 15.0, rng.uniform() * 20.0 - 3.0),
                                       Eigen::Vector2d(2.0, 1.0), Eigen::Vector2d(400.0, -250.0)}) {
       const Item q{at};
-      for (std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{40}}) {
+      for (std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{40}, std::size_t{350}}) {  // 350: RRT*'s k
         std::vector<const Item*> got, want;
         grid.nearestK(&q, k, got);
         linear.nearestK(&q, k, want);
@@ -115,6 +115,7 @@ TEST(PlanarNearestNeighbors, EmptyAndDegenerateCases) {
   const Item nan_item{{std::numeric_limits<double>::quiet_NaN(), 0.0}};
   grid.nearestK(&nan_item, 2, out);
   EXPECT_TRUE(out.empty());
+  EXPECT_THROW(grid.nearest(&nan_item), ompl::Exception);
   EXPECT_THROW(grid.add(&nan_item), ompl::Exception);
   EXPECT_EQ(grid.size(), 3u);
   EXPECT_TRUE(grid.remove(&b));

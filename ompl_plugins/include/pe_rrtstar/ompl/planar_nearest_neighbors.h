@@ -77,9 +77,21 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
 
   T nearest(const T& data) const override {
-    nearestK(data, 1, one_);
-    if (one_.empty()) throw ompl::Exception("PlanarNearestNeighbors: no elements to search");
-    return one_.front();
+    const Eigen::Vector2d q = position_(data);
+    if (size_ == 0) throw ompl::Exception("PlanarNearestNeighbors: no elements to search");
+    if (!q.allFinite()) throw ompl::Exception("PlanarNearestNeighbors: the query's position is not finite");
+    const Entry* best = nullptr;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    scanRings(
+        q,
+        [&](const std::vector<Entry>& cell) {
+          for (const Entry& e : cell) {
+            const double d2 = (e.p - q).squaredNorm();
+            if (best == nullptr || d2 < best_d2) best_d2 = d2, best = &e;
+          }
+        },
+        [&](double unseen2) { return best_d2 <= unseen2; });
+    return best->data;  // not null: the scan ends only once an element is seen or the grid is covered
   }
 
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
@@ -87,32 +99,23 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
     if (k == 0 || size_ == 0) return;
     const Eigen::Vector2d q = position_(data);
     if (!q.allFinite()) return;
-    // A max-heap of the k best so far, by squared distance.
-    std::vector<std::pair<double, T>>& best = heap_;
-    best.clear();
-    const auto worse = [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; };
-    const std::int64_t qx = coordinate(q.x(), lower_.x()), qy = coordinate(q.y(), lower_.y());
-    for (std::int64_t ring = firstRing(qx, qy);; ++ring) {
-      forEachCellOfRing(qx, qy, ring, [&](const std::vector<Entry>& cell) {
-        for (const Entry& e : cell) {
-          const double d2 = (e.p - q).squaredNorm();
-          if (best.size() < k) {
-            best.emplace_back(d2, e.data);
-            if (best.size() == k) std::make_heap(best.begin(), best.end(), worse);
-          } else if (d2 < best.front().first) {
-            replaceFarthest(best, {d2, e.data});
-          }
-        }
-      });
-      if (coversGrid(qx, qy, ring)) break;
-      // Every element not yet seen lies outside the square of rings 0..ring.
-      const double unseen = distanceOutsideSquare(q, qx, qy, ring);
-      if (best.size() == k && unseen > 0.0 && best.front().first <= unseen * unseen) break;
-    }
-    if (best.size() < k) std::make_heap(best.begin(), best.end(), worse);  // fewer than k stored
-    std::sort_heap(best.begin(), best.end(), worse);
-    nbh.reserve(best.size());
-    for (const auto& b : best) nbh.push_back(b.second);
+    // Every element of the rings visited so far, by squared distance. RRT*'s k is in the
+    // hundreds (k_rrt·log n, k_rrt = 2^(d+1)·e·(1 + 1/d) ≈ 33 in 2D), so one selection at the
+    // end is cheaper than keeping a heap of the k best through the scan.
+    std::vector<std::pair<double, T>>& found = found_;
+    found.clear();
+    scanRings(
+        q,
+        [&](const std::vector<Entry>& cell) {
+          for (const Entry& e : cell) found.emplace_back((e.p - q).squaredNorm(), e.data);
+        },
+        [&](double unseen2) { return found.size() >= k && countWithin(found, unseen2) >= k; });
+    const auto nearer = [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; };
+    const auto last = found.begin() + static_cast<std::ptrdiff_t>(std::min(k, found.size()));
+    if (last != found.end()) std::nth_element(found.begin(), last, found.end(), nearer);
+    std::sort(found.begin(), last, nearer);
+    nbh.reserve(static_cast<std::size_t>(last - found.begin()));
+    for (auto it = found.begin(); it != last; ++it) nbh.push_back(it->second);
   }
 
   void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
@@ -120,7 +123,7 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
     if (size_ == 0 || !(radius >= 0.0)) return;
     const Eigen::Vector2d q = position_(data);
     if (!q.allFinite()) return;
-    std::vector<std::pair<double, T>>& found = heap_;
+    std::vector<std::pair<double, T>>& found = found_;
     found.clear();
     const double r2 = radius * radius;
     const std::int64_t x0 = clampX(coordinate(q.x() - radius, lower_.x())), x1 = clampX(coordinate(q.x() + radius, lower_.x()));
@@ -151,18 +154,9 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
     Eigen::Vector2d p;
   };
 
-  // Replaces the max-heap's top, its farthest element, by the nearer `entry` and restores
-  // the heap by one sift down (std::pop_heap then std::push_heap would sift twice).
-  static void replaceFarthest(std::vector<std::pair<double, T>>& heap, std::pair<double, T> entry) {
-    const std::size_t n = heap.size();
-    std::size_t i = 0;
-    for (std::size_t child = 1; child < n; child = 2 * i + 1) {
-      if (child + 1 < n && heap[child + 1].first > heap[child].first) ++child;
-      if (!(heap[child].first > entry.first)) break;
-      heap[i] = std::move(heap[child]);
-      i = child;
-    }
-    heap[i] = std::move(entry);
+  static std::size_t countWithin(const std::vector<std::pair<double, T>>& found, double d2) {
+    return static_cast<std::size_t>(
+        std::count_if(found.begin(), found.end(), [d2](const std::pair<double, T>& f) { return f.first <= d2; }));
   }
 
   bool inside(const Eigen::Vector2d& p) const {
@@ -180,6 +174,21 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
   std::size_t cellOf(const Eigen::Vector2d& p) const {
     return static_cast<std::size_t>(clampY(coordinate(p.y(), lower_.y())) * nx_ +
                                     clampX(coordinate(p.x(), lower_.x())));
+  }
+
+  // Calls visit(cell) ring by ring around q's cell until enough(u2) holds, u2 being a lower
+  // bound on the squared distance from q of every element not visited yet, or the rings
+  // cover the grid.
+  template <class Visit, class Enough>
+  void scanRings(const Eigen::Vector2d& q, Visit&& visit, Enough&& enough) const {
+    const std::int64_t qx = coordinate(q.x(), lower_.x()), qy = coordinate(q.y(), lower_.y());
+    for (std::int64_t ring = firstRing(qx, qy);; ++ring) {
+      forEachCellOfRing(qx, qy, ring, visit);
+      if (coversGrid(qx, qy, ring)) return;
+      // Every element not yet visited lies outside the square of rings 0..ring.
+      const double unseen = distanceOutsideSquare(q, qx, qy, ring);
+      if (unseen > 0.0 && enough(unseen * unseen)) return;
+    }
   }
 
   // Calls f(cell) for the grid's cells at Chebyshev distance `ring` from (qx, qy).
@@ -250,8 +259,7 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
   std::int64_t nx_ = 0, ny_ = 0;
   std::size_t size_ = 0;
   std::size_t built_for_ = 0;  // size_ at the last rebuild
-  mutable std::vector<std::pair<double, T>> heap_;  // nearestK's / nearestR's scratch
-  mutable std::vector<T> one_;                      // nearest()'s, kept: no allocation a call
+  mutable std::vector<std::pair<double, T>> found_;  // nearestK's / nearestR's scratch
 };
 
 }  // namespace pe_rrtstar::ompl_layer
