@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -30,11 +29,16 @@ void setXY(ompl::base::State* state, const Eigen::Vector2d& p) {
 
 /// Per-solve scratch: a probe motion for nearest-neighbour queries and reusable buffers.
 struct PERRTstar::Scratch {
+  /// A neighbour as the new vertex's parent: the cost to come through it, exact or a lower
+  /// bound (its cost plus the objective's motionCostHeuristic, admissible).
+  struct Candidate {
+    ompl::base::Cost cost;
+    std::size_t index;  ///< into neighbours
+    bool exact;
+  };
   MotionPtr probe;
   std::vector<Motion*> neighbours;
-  std::vector<ompl::base::Cost> inc_costs;
-  std::vector<ompl::base::Cost> costs;
-  std::vector<std::size_t> order;
+  std::vector<Candidate> candidates;  ///< chooseParent's heap
 };
 
 void PERRTstar::MotionDeleter::operator()(Motion* m) const {
@@ -231,7 +235,7 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
   updateBestGoalMotion();
   auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(pdef_->getGoal().get());
 
-  Scratch scratch{makeMotion(), {}, {}, {}, {}};
+  Scratch scratch{makeMotion(), {}, {}};
   const MotionPtr target = makeMotion();
   const MotionPtr steer = makeMotion();  // only its state is used
   while (!ptc && !opt_->isSatisfied(bestCost_)) {
@@ -290,23 +294,33 @@ PERRTstar::Motion* PERRTstar::chooseParent(const ompl::base::State* candidate, M
   getNeighbors(scratch.probe.get(), scratch.neighbours);
   auto& nbh = scratch.neighbours;
   if (std::find(nbh.begin(), nbh.end(), nearest) == nbh.end()) nbh.push_back(nearest);
-  scratch.inc_costs.resize(nbh.size());
-  scratch.costs.resize(nbh.size());
-  for (std::size_t i = 0; i < nbh.size(); ++i) {
-    scratch.inc_costs[i] = edgeCost(nbh[i], scratch.probe.get());
-    scratch.costs[i] = opt_->combineCosts(nbh[i]->cost, scratch.inc_costs[i]);
-  }
-  scratch.order.resize(nbh.size());
-  std::iota(scratch.order.begin(), scratch.order.end(), std::size_t{0});
-  std::stable_sort(scratch.order.begin(), scratch.order.end(), [&](std::size_t a, std::size_t b) {
-    return opt_->isCostBetterThan(scratch.costs[a], scratch.costs[b]);
-  });
+  // The neighbours are tried cheapest first (ties in neighbour order), as a stable sort by
+  // the exact costs would try them. Only a handful is tried, so a heap keyed by lower
+  // bounds costs an edge only when its bound comes to the top: a bound is below its exact
+  // cost, hence the first exact cost on top is the least of those not yet tried.
+  auto& heap = scratch.candidates;
+  heap.clear();
+  for (std::size_t i = 0; i < nbh.size(); ++i)
+    heap.push_back({opt_->combineCosts(nbh[i]->cost, opt_->motionCostHeuristic(nbh[i]->state, candidate)), i, false});
+  const auto after = [this](const Scratch::Candidate& a, const Scratch::Candidate& b) {
+    if (opt_->isCostBetterThan(b.cost, a.cost)) return true;
+    return !opt_->isCostBetterThan(a.cost, b.cost) && a.index > b.index;
+  };
+  std::make_heap(heap.begin(), heap.end(), after);
   const double reach = maxDistance_ * (1.0 + 1e-9);
-  for (const std::size_t i : scratch.order) {
-    if (!opt_->isFinite(scratch.costs[i])) break;
-    Motion* m = nbh[i];
-    if ((m == nearest || si_->distance(m->state, candidate) <= reach) && si_->checkMotion(m->state, candidate))
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), after);
+    const Scratch::Candidate top = heap.back();
+    heap.pop_back();
+    Motion* m = nbh[top.index];
+    if (!top.exact) {
+      const ompl::base::Cost cost = opt_->combineCosts(m->cost, edgeCost(m, scratch.probe.get()));
+      if (!opt_->isFinite(cost)) continue;  // no edge: never tried
+      heap.push_back({cost, top.index, true});
+      std::push_heap(heap.begin(), heap.end(), after);
+    } else if ((m == nearest || si_->distance(m->state, candidate) <= reach) && si_->checkMotion(m->state, candidate)) {
       return m;
+    }
   }
   return nullptr;
 }
@@ -316,6 +330,10 @@ void PERRTstar::rewire(Motion* motion, const std::vector<Motion*>& neighbours) {
   for (Motion* n : neighbours) {
     if (n == motion->parent || n->parent == nullptr) continue;  // never give a start a parent
     if (si_->distance(motion->state, n->state) > reach) continue;
+    // Most neighbours are already cheaper than any edge from motion could make them.
+    if (!opt_->isCostBetterThan(opt_->combineCosts(motion->cost, opt_->motionCostHeuristic(motion->state, n->state)),
+                                n->cost))
+      continue;
     const ompl::base::Cost inc = edgeCost(motion, n);  // τ of the neighbour
     const ompl::base::Cost through = opt_->combineCosts(motion->cost, inc);
     if (!opt_->isCostBetterThan(through, n->cost)) continue;

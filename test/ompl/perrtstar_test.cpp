@@ -362,11 +362,15 @@ TEST_F(PERRTstarScene, SameSeedSamePath) {
 }
 
 // Forwards every cost to a TraversabilityObjective without being one, so PERRTstar costs
-// its edges through motionCost(state, state) instead of its remembered Supports.
+// its edges through motionCost(state, state) instead of its remembered Supports. With
+// weak_heuristic its motionCostHeuristic is 0, admissible but no help.
 class ForwardingObjective : public ompl::base::OptimizationObjective {
  public:
-  explicit ForwardingObjective(std::shared_ptr<const ompl_layer::TraversabilityObjective> inner)
-      : ompl::base::OptimizationObjective(inner->getSpaceInformation()), inner_(std::move(inner)) {
+  explicit ForwardingObjective(std::shared_ptr<const ompl_layer::TraversabilityObjective> inner,
+                               bool weak_heuristic = false)
+      : ompl::base::OptimizationObjective(inner->getSpaceInformation()),
+        inner_(std::move(inner)),
+        weak_heuristic_(weak_heuristic) {
     setCostToGoHeuristic(&ompl::base::goalRegionCostToGo);
   }
   ompl::base::Cost stateCost(const ompl::base::State* s) const override { return inner_->stateCost(s); }
@@ -374,7 +378,7 @@ class ForwardingObjective : public ompl::base::OptimizationObjective {
     return inner_->motionCost(a, b);
   }
   ompl::base::Cost motionCostHeuristic(const ompl::base::State* a, const ompl::base::State* b) const override {
-    return inner_->motionCostHeuristic(a, b);
+    return weak_heuristic_ ? identityCost() : inner_->motionCostHeuristic(a, b);
   }
   bool isSymmetric() const override { return false; }
   ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& pdef,
@@ -384,16 +388,20 @@ class ForwardingObjective : public ompl::base::OptimizationObjective {
 
  private:
   std::shared_ptr<const ompl_layer::TraversabilityObjective> inner_;
+  bool weak_heuristic_;
 };
 
 // The Supports PERRTstar remembers per motion (and forgets with the motions PurnBranch
-// frees) must cost every edge exactly as the objective does: same tree, same path.
+// frees) must cost every edge exactly as the objective does: same tree, same path. And the
+// motion cost heuristic only spares chooseParent and rewire the edges it rules out: with a
+// heuristic of 0 they cost every edge, and must build the same tree.
 TEST_F(PERRTstarScene, RememberedSupportsCostEdgesAsTheObjectiveDoes) {
   for (const std::uint32_t seed : {5u, 6u}) {
-    auto run = [&](bool forward) {
+    auto run = [&](bool forward, bool weak_heuristic = false) {
       ompl::RNG::setSeed(seed);
       test::Scene scene(terrain, {1.0, 1.0}, {9.0, 1.0});
-      if (forward) scene.pdef->setOptimizationObjective(std::make_shared<ForwardingObjective>(scene.objective));
+      if (forward)
+        scene.pdef->setOptimizationObjective(std::make_shared<ForwardingObjective>(scene.objective, weak_heuristic));
       auto planner = makePlanner(scene);
       solveIterations(*planner, 1500);
       solveIterations(*planner, 500);  // a second solve on the same tree, with a new probe motion
@@ -403,12 +411,14 @@ TEST_F(PERRTstarScene, RememberedSupportsCostEdgesAsTheObjectiveDoes) {
                              planner->numPrunedNodes());
     };
     const auto remembered = run(false);
-    const auto asked = run(true);
     EXPECT_GT(std::get<3>(remembered), 0u) << "seed " << seed << ": PurnBranch must have freed motions";
-    EXPECT_EQ(std::get<0>(remembered), std::get<0>(asked)) << "seed " << seed;
-    EXPECT_EQ(std::get<1>(remembered), std::get<1>(asked)) << "seed " << seed;
-    EXPECT_EQ(std::get<2>(remembered), std::get<2>(asked)) << "seed " << seed;
-    EXPECT_EQ(std::get<3>(remembered), std::get<3>(asked)) << "seed " << seed;
+    for (const bool weak : {false, true}) {
+      const auto asked = run(true, weak);
+      EXPECT_EQ(std::get<0>(remembered), std::get<0>(asked)) << "seed " << seed << ", weak heuristic " << weak;
+      EXPECT_EQ(std::get<1>(remembered), std::get<1>(asked)) << "seed " << seed << ", weak heuristic " << weak;
+      EXPECT_EQ(std::get<2>(remembered), std::get<2>(asked)) << "seed " << seed << ", weak heuristic " << weak;
+      EXPECT_EQ(std::get<3>(remembered), std::get<3>(asked)) << "seed " << seed << ", weak heuristic " << weak;
+    }
   }
 }
 

@@ -43,7 +43,9 @@ namespace pe_rrtstar::ompl_layer {
 /// estimator and the validity checker's should be this planner's). Tree pruning, pruned
 /// measure and new-state rejection of RRT* are off: RRTstar::solutionHeuristic bounds the
 /// cost-to-come with motionCost, which with d/(1−τ) is not a lower bound. Informed sampling
-/// stays (it bounds with 2D length, which is admissible).
+/// stays (it bounds with 2D length, which is admissible). The objective's
+/// motionCostHeuristic must be admissible, as OMPL asks: chooseParent and rewire skip the
+/// neighbours whose cost through it cannot win, which changes no choice only then.
 ///
 /// Parameters (by name, ParamSet; the range is a suggestion, the setters below reject what
 /// lies outside their limits with an InputError naming planner, parameter and value):
