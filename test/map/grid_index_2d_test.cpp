@@ -109,6 +109,56 @@ TEST(GridIndex2D, QueryAboveACellFloorIsConservative) {
   }
 }
 
+// A sloped ground of grass below a height, a few blades above it, and a few tall columns
+// (trunks) standing on it: a floor h above the slope passes over the grass, yet the points
+// above it are brute force's, in forEachInRadius's order.
+TEST(GridIndex2D, QueryAboveASlopeFindsTheColumnsInTheIndexOrder) {
+  SplitMix64 rng(21);
+  const double slope = 0.25, grass = 0.2, h = 0.3;
+  const auto ground = [&](double px) { return slope * px; };
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 40000; ++i) {
+    const double px = rng.uniform() * 10.0, py = rng.uniform() * 5.0;
+    // One blade in a hundred just above h: a block floor too high would lose it.
+    const double top = i % 100 == 0 ? h + 0.05 * rng.uniform() : grass * rng.uniform();
+    pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(ground(px) + top));
+  }
+  for (int t = 0; t < 12; ++t) {  // columns 0.1 m across, up to 1.5 m tall
+    const double cx = rng.uniform() * 10.0, cy = rng.uniform() * 5.0;
+    for (int k = 0; k < 60; ++k) {
+      const double px = cx + 0.1 * (rng.uniform() - 0.5), py = cy + 0.1 * (rng.uniform() - 0.5);
+      pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(ground(px) + 1.5 * rng.uniform()));
+    }
+  }
+  // Floor over a box: the slope's lowest height in it plus h (the box's x ends clamped).
+  const auto floor = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d&) { return ground(std::max(lo.x(), -1e6)) + h; };
+  const auto above = [&](const Eigen::Vector3f& p) { return p.z() > ground(p.x()) + h; };
+  for (double cell : {0.0, 0.03, 0.1}) {
+    const GridIndex2D index(pts, cell);
+    std::size_t found = 0, touched = 0, in_discs = 0;
+    for (int q = 0; q < 300; ++q) {
+      const float x = static_cast<float>(rng.uniform() * 11.0 - 0.5), y = static_cast<float>(rng.uniform() * 6.0 - 0.5);
+      const float r = static_cast<float>(0.2 + rng.uniform() * 1.5);
+      std::vector<Eigen::Vector3f> want, got;
+      index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
+        ++in_discs;
+        if (above(p)) want.push_back(p);
+      });
+      index.forEachInRadiusAbove(x, y, r, floor, [&](const Eigen::Vector3f& p) {
+        ++touched;
+        if (above(p)) got.push_back(p);
+      });
+      ASSERT_EQ(got, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
+      std::size_t brute = 0;
+      for (const auto& p : bruteForce(pts, x, y, r)) brute += above(p);
+      ASSERT_EQ(want.size(), brute);
+      found += want.size();
+    }
+    EXPECT_GT(found, 0u) << "cell " << cell;
+    EXPECT_LT(touched * 10, in_discs) << "cell " << cell << ": the grass is passed over";
+  }
+}
+
 TEST(GridIndex2D, PointsOfACellAreHighestFirst) {
   const auto pts = randomPoints(5000, 3.0f, 2);
   const GridIndex2D index(pts, 0.3);
