@@ -411,6 +411,15 @@ TEST_F(BodyChecker, RigidPointsInsideTheBodyMakeTheStateInvalid) {
   EXPECT_TRUE(checker->isValid(state(2.3, 2.0).get(), 1.5707963267948966));
   EXPECT_FALSE(checker->isValid(state(2.3, 2.0).get()));  // some yaw collides
   EXPECT_TRUE(checker->isValid(state(2.5, 2.0).get()));   // beyond the circumscribed footprint
+  // The body check alone, on the estimates isValid judges: the same verdicts, and no pose
+  // without a yaw.
+  const double side_on = 1.5707963267948966;
+  const auto at = [&](double x, double y) { return terrain->estimate(x, y); };
+  EXPECT_TRUE(checker->bodyCollides(at(2.3, 2.0), std::vector<double>{0.0}));
+  EXPECT_FALSE(checker->bodyCollides(at(2.3, 2.0), std::vector<double>{side_on}));
+  EXPECT_TRUE(checker->bodyCollides(at(2.3, 2.0), std::vector<double>{side_on, 0.0}));
+  EXPECT_FALSE(checker->bodyCollides(at(2.3, 2.0), std::vector<double>{}));
+  EXPECT_FALSE(checker->bodyCollides(at(0.8, 0.8), std::vector<double>{0.0, side_on}));
 }
 
 TEST_F(BodyChecker, PaddingWidensTheBoxAcrossTheHeading) {

@@ -38,8 +38,9 @@ std::vector<std::string> knownPlannerNames();
 /// A new planner by name on `si`. OMPL's InformedRRTstar gets tree pruning and pruned
 /// measure switched off (its solutionHeuristic bounds the cost-to-come with motionCost,
 /// which overestimates d/(1−τ) and would prune wrongly); BITstar is the r-disc version
-/// (OMPL renames the k-nearest one "kBITstar"); RRTstar is as OMPL ships it. \throws InputError for an unknown name (the message lists the known ones) or
-/// when a terrain planner's context has no estimator.
+/// (OMPL renames the k-nearest one "kBITstar"); RRTstar is as OMPL ships it.
+/// \throws InputError for an unknown name (the message lists the known ones) or when a
+/// terrain planner's context has no estimator.
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
                                        const PlannerContext& context);
 
