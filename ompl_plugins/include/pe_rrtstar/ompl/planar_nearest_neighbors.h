@@ -100,8 +100,8 @@ class PlanarNearestNeighbors : public ompl::NearestNeighbors<T> {
     const Eigen::Vector2d q = position_(data);
     if (!q.allFinite()) return;
     // Every element of the rings visited so far, by squared distance. RRT*'s k is in the
-    // hundreds (k_rrt·log n, k_rrt = 2^(d+1)·e·(1 + 1/d) ≈ 33 in 2D), so one selection at the
-    // end is cheaper than keeping a heap of the k best through the scan.
+    // hundreds (k_rrt·log n, k_rrt = rewire_factor·2^(d+1)·e·(1 + 1/d) ≈ 36 in 2D), so one
+    // selection at the end is cheaper than keeping a heap of the k best through the scan.
     std::vector<std::pair<double, T>>& found = found_;
     found.clear();
     scanRings(
