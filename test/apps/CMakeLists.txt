@@ -12,7 +12,9 @@ add_test(NAME benchmark_planner_arena
                  ${CMAKE_CURRENT_BINARY_DIR}/planner_arena)
 set_tests_properties(benchmark_planner_arena PROPERTIES LABELS "unit;benchmark" TIMEOUT 300)
 
-add_test(NAME planner_ab_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner_ab_test.sh ${PROJECT_SOURCE_DIR}/scripts/planner-ab.sh
-                 $<TARGET_FILE:bench_planner>)
-set_tests_properties(planner_ab_script PROPERTIES LABELS "unit;benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
+if(PE_RRTSTAR_BUILD_BENCHMARKS)  # bench_planner is one of them
+  add_test(NAME planner_ab_script
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner_ab_test.sh ${PROJECT_SOURCE_DIR}/scripts/planner-ab.sh
+                   $<TARGET_FILE:bench_planner>)
+  set_tests_properties(planner_ab_script PROPERTIES LABELS "unit;benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
