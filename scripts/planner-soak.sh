@@ -18,26 +18,33 @@
 #  - paths with points of tau >= 1 only between those nodes (every 5 cm): the
 #    estimate's cm-scale scatter, which no finite check step removes.
 #   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius,
-#   SOAK_SET space-separated extra `--set section.key=value` overrides, e.g. planner.path_bias_radius=1)
+#   SOAK_SET space-separated extra `--set section.key=value` overrides, e.g. planner.path_bias_radius=1,
+#   SOAK_SCENES the number of scene seeds per preset, default 1: run i plans on preset i mod 4 with
+#   scene seed 1 + (i div 4) mod SOAK_SCENES and planner seed i + 1, so with more than one the runs
+#   also meet scenes that no other run saw)
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 perrt="${PERRT:-$root/build/bin/perrt}"
 runs="${1:-200}"
 limit="${2:-0.3}"
 robot_radius="${SOAK_ROBOT_RADIUS:-0.3}"
+scenes="${SOAK_SCENES:-1}"
+[[ "$scenes" =~ ^[1-9][0-9]*$ ]] || { echo "SOAK_SCENES must be a whole number >= 1 (got '$scenes')" >&2; exit 2; }
 extra=()
 for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
-for p in "${presets[@]}"; do
-  "$perrt" scene --preset "$p" --seed 1 --size 16 16 --resolution 0.05 --out "$work/$p" >/dev/null 2>&1 ||
-    { echo "cannot generate $p" >&2; exit 1; }
-done
 crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0
 for ((i = 0; i < runs; ++i)); do
-  p="${presets[$((i % ${#presets[@]}))]}"
+  preset="${presets[$((i % ${#presets[@]}))]}"
+  scene_seed=$((1 + (i / ${#presets[@]}) % scenes))
+  p="$preset-$scene_seed"
   seed=$((i + 1))
+  if [ ! -d "$work/$p" ]; then
+    "$perrt" scene --preset "$preset" --seed "$scene_seed" --size 16 16 --resolution 0.05 --out "$work/$p" >/dev/null 2>&1 ||
+      { echo "cannot generate $preset with scene seed $scene_seed" >&2; exit 1; }
+  fi
   out="$work/run$i"
   "$perrt" plan "$work/$p/scene.cfg" --quiet --set planner.time_limit="$limit" --set planner.seed="$seed" \
     --set "output.dir=$out" "${extra[@]}" >"$work/log" 2>&1
