@@ -16,6 +16,8 @@
 namespace pe_rrtstar::ompl_layer {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
 
 // Whether valid(i) holds for every i in 1..steps, asked in coarse-to-fine order: `steps`
@@ -37,9 +39,10 @@ bool allValidCoarseToFine(std::size_t steps, const Valid& valid) {
 
 // The checks of one segment s1→s2, with the scratch state they interpolate into (owned).
 // Quick checks: points i/quick_steps (i = 1..quick_steps), at most resolution/2 apart.
-// Terrain: the node of every lattice cell the segment crosses. Body: the interior points
-// k/body_steps (k = 1..body_steps−1), at most `resolution` apart, each posed on the S-Plane
-// of the cell it lies in. The end, s2, is checked where it is.
+// Terrain: the node of every lattice cell the segment crosses, and the rise between the
+// S-Planes of each two neighbouring nodes. Body: the interior points k/body_steps
+// (k = 1..body_steps−1), at most `resolution` apart, each posed on the S-Plane of the cell
+// it lies in. The end, s2, is checked where it is.
 class TerrainMotionValidator::SegmentChecks {
  public:
   SegmentChecks(const TerrainMotionValidator& v, const ompl::base::State* s1, const ompl::base::State* s2)
@@ -54,6 +57,9 @@ class TerrainMotionValidator::SegmentChecks {
     quick_steps_ = stepsOver(length, 0.5 * v.resolution_);
     body_steps_ = stepsOver(length, v.resolution_);
     cells_ = v.cellsCrossed(a, b);
+    heights_.assign(cells_.size(), std::numeric_limits<double>::quiet_NaN());
+    const double s_crit = v.checker_->body().s_crit;
+    max_rise_ = s_crit < 0.5 * kPi ? v.side_ * std::tan(s_crit) : std::numeric_limits<double>::infinity();
     // Cell c holds the body points k with its entry ≤ k/body_steps < the next cell's entry.
     first_body_.resize(cells_.size() + 1);
     unsigned int k = 1;
@@ -88,11 +94,17 @@ class TerrainMotionValidator::SegmentChecks {
     const Eigen::Vector2d& node = cells_[c].node;
     const TerrainEstimate e = v_.checker_->estimator()->estimate(node.x(), node.y());
     if (!e.traversable()) return cells_[c].entry;
+    heights_[c] = e.support.z;
     for (unsigned int k = first_body_[c]; k < first_body_[c + 1] && bodyTime(k) < limit; ++k)
       if (!v_.checker_->bodyFreeAlongMotion(at(bodyTime(k)), yaw_, e, v_.reach())) return bodyTime(k);
     return std::numeric_limits<double>::infinity();
   }
   bool cellValid(std::size_t c) const { return std::isinf(firstFailure(c)); }
+  // Whether the S-Plane of cell c (c >= 1) lies within the climbable rise of cell c − 1's,
+  // both cells having passed firstFailure(). The nodes are one lattice side apart (the walk
+  // steps to a side neighbour). The rise between two planes is what a step or a rock's
+  // flank shows in the estimates: each plane fits its own side of it, level enough.
+  bool riseClimbable(std::size_t c) const { return std::abs(heights_[c] - heights_[c - 1]) <= max_rise_; }
 
  private:
   double bodyTime(unsigned int k) const { return static_cast<double>(k) / body_steps_; }
@@ -113,6 +125,8 @@ class TerrainMotionValidator::SegmentChecks {
   unsigned int quick_steps_ = 1, body_steps_ = 1;
   std::vector<LatticeCell> cells_;
   std::vector<unsigned int> first_body_;  // by cell, and one past the last
+  mutable std::vector<double> heights_;   // by cell: its S-Plane's height, once judged traversable
+  double max_rise_ = 0.0;                 // metres between neighbouring nodes' planes
 };
 
 TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
@@ -191,20 +205,24 @@ double TerrainMotionValidator::lastValidTime(const SegmentChecks& checks) const 
   for (std::size_t c = 0; c < checks.cells() && checks.entryOf(c) < limit; ++c) {
     const double failed = checks.firstFailure(c, limit);
     if (!std::isinf(failed)) return before(failed);
+    if (c > 0 && !checks.riseClimbable(c)) return before(checks.entryOf(c));
   }
   if (quick_bad != 0) return before(limit);
   return checks.endValid() ? 1.0 : before(1.0);
 }
 
 // The verdict only: the quick checks over the whole segment, then the end, then the cells
-// coarse to fine, each with its body points. The verdict does not depend on the order (an
+// coarse to fine, each with its body points, then the rises between them. The verdict does not depend on the order (an
 // estimate depends only on its location); the cost does: half the planner's edge checks
 // fail, and a failing edge now usually fails on an early cell.
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   const SegmentChecks checks(*this, s1, s2);
   if (!checks.inBounds() || checks.firstQuickFailure() != 0 || !checks.endValid()) return false;
   // Cells 1..n: the last (s2's) first.
-  return allValidCoarseToFine(checks.cells(), [&](std::size_t c) { return checks.cellValid(c - 1); });
+  if (!allValidCoarseToFine(checks.cells(), [&](std::size_t c) { return checks.cellValid(c - 1); })) return false;
+  for (std::size_t c = 1; c < checks.cells(); ++c)
+    if (!checks.riseClimbable(c)) return false;
+  return true;
 }
 
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,

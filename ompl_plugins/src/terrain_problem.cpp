@@ -113,6 +113,7 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
   body.height = robot.height;
   body.padding = robot.padding;
   body.h_crit = parameters.traversability.h_crit;
+  body.s_crit = parameters.traversability.s_crit;
   return body;
 }
 

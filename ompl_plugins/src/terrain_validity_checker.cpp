@@ -47,6 +47,8 @@ void RobotBodyOptions::validate() const {
   requirePositive("width", width);
   requirePositive("height", height);
   requirePositive("h_crit", h_crit);
+  if (!(s_crit > 0.0))
+    throw InputError("robot body: s_crit must be > 0 rad (got " + std::to_string(s_crit) + ")");
   requirePositive("point_radius", point_radius);
   if (!(padding >= 0.0) || !std::isfinite(padding))
     throw InputError("robot body: padding must be finite and >= 0 (got " + std::to_string(padding) + ")");

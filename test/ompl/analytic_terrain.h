@@ -25,8 +25,9 @@ struct Disc {
   double x, y, r;
 };
 
-/// z = gx·x + gy·y over [lo, hi]; obstacles (h = 0.5 m, τ = 1) inside the discs; grass
-/// (h = 0.1 m, τ raised by grass_tau) inside the rectangle [grass_lo, grass_hi].
+/// z = gx·x + gy·y over [lo, hi], raised by terrace_height where x >= terrace_x (a step:
+/// every plane has the slope of the rest); obstacles (h = 0.5 m, τ = 1) inside the discs;
+/// grass (h = 0.1 m, τ raised by grass_tau) inside the rectangle [grass_lo, grass_hi].
 class AnalyticTerrain : public TerrainEstimator {
  public:
   Eigen::Vector2d lo{0.0, 0.0}, hi{10.0, 6.0};
@@ -34,6 +35,7 @@ class AnalyticTerrain : public TerrainEstimator {
   std::vector<Disc> obstacles;
   Eigen::Vector2d grass_lo{100.0, 100.0}, grass_hi{100.0, 100.0};
   double grass_tau = 0.4;
+  double terrace_x = INFINITY, terrace_height = 0.0;
 
   TerrainEstimate estimate(double x, double y) const override {
     TerrainEstimate e;
@@ -42,7 +44,7 @@ class AnalyticTerrain : public TerrainEstimator {
     e.has_surface = std::isfinite(x) && std::isfinite(y) && x >= lo.x() && y >= lo.y() && x <= hi.x() && y <= hi.y();
     if (!e.has_surface) return e;
     const RollPitch rp = rollPitchFromGradient({gx, gy});
-    e.support.z = gx * x + gy * y;
+    e.support.z = gx * x + gy * y + (x >= terrace_x ? terrace_height : 0.0);
     e.support.roll = rp.roll;
     e.support.pitch = rp.pitch;
     e.slope = slopeAngle(rp);
@@ -71,7 +73,8 @@ inline std::shared_ptr<AnalyticTerrain> wallTerrain() {
 }
 
 /// SpaceInformation + ProblemDefinition over an AnalyticTerrain's bounds, with the terrain
-/// checker (no map: no body check), motion validator and the d/(1−τ) objective.
+/// checker (no map: no body check; `body` for its limits), motion validator and the d/(1−τ)
+/// objective.
 struct Scene {
   std::shared_ptr<const TerrainEstimator> terrain;
   std::shared_ptr<ompl_layer::ObstacleSet> obstacles = std::make_shared<ompl_layer::ObstacleSet>(0.25);
@@ -81,7 +84,7 @@ struct Scene {
   std::shared_ptr<ompl_layer::TraversabilityObjective> objective;
 
   Scene(std::shared_ptr<const AnalyticTerrain> t, Eigen::Vector2d start, Eigen::Vector2d goal,
-        double goal_radius = 0.3, double motion_resolution = 0.05)
+        double goal_radius = 0.3, double motion_resolution = 0.05, const ompl_layer::RobotBodyOptions& body = {})
       : terrain(t) {
     auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
     ompl::base::RealVectorBounds b(2);
@@ -91,7 +94,7 @@ struct Scene {
     b.setHigh(1, t->hi.y());
     space->setBounds(b);
     si = std::make_shared<ompl::base::SpaceInformation>(space);
-    checker = ompl_layer::installTerrainChecking(si, terrain, obstacles, {}, nullptr, motion_resolution);
+    checker = ompl_layer::installTerrainChecking(si, terrain, obstacles, body, nullptr, motion_resolution);
     si->setup();
     pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
     ompl::base::ScopedState<ompl::base::RealVectorStateSpace> s(space), g(space);

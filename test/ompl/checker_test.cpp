@@ -198,6 +198,45 @@ TEST(TerrainMotionValidator, AMotionAsksEachCellItCrossesOnce) {
   EXPECT_LT(static_cast<double>(requests), 0.55 * static_cast<double>(points));
 }
 
+// A terrace: level ground, raised by a step at x = 5 m. Every node's plane is level, so
+// only the rise between neighbouring nodes tells the step: a step higher than the lattice
+// side times tan(s_crit) (0.212 m × tan 30° = 0.122 m) fails a motion across it, in both
+// checkMotion forms and at the step (its last valid point before x = 5); a lower one, a
+// motion along the terrace and, with the limit off (s_crit >= π/2), any step pass.
+TEST(TerrainMotionValidator, AMotionMayNotRiseBetweenNodesMoreSteeplyThanSCrit) {
+  const auto terraceScene = [](double height, double s_crit) {
+    auto terrain = std::make_shared<test::AnalyticTerrain>();
+    terrain->gx = 0.0;
+    terrain->terrace_x = 5.0;
+    terrain->terrace_height = height;
+    ompl_layer::RobotBodyOptions body;
+    body.s_crit = s_crit;
+    return std::make_unique<test::Scene>(terrain, Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(9.0, 1.0), 0.3, 0.15,
+                                         body);
+  };
+  const double s_crit = ompl_layer::RobotBodyOptions{}.s_crit;
+  const auto across = [](const test::Scene& scene, double* last_valid_x) {
+    const auto a = scene.state(3.0, 2.0), b = scene.state(7.0, 3.0);
+    ompl::base::ScopedState<> last(scene.si->getStateSpace());
+    std::pair<ompl::base::State*, double> lastValid{last.get(), 0.0};
+    const bool verdict = scene.si->getMotionValidator()->checkMotion(a.get(), b.get());
+    EXPECT_EQ(scene.si->getMotionValidator()->checkMotion(a.get(), b.get(), lastValid), verdict);
+    if (last_valid_x != nullptr) *last_valid_x = last[0];
+    return verdict;
+  };
+  const auto high = terraceScene(0.2, s_crit);
+  double last_valid_x = 0.0;
+  EXPECT_FALSE(across(*high, &last_valid_x)) << "a 0.2 m step passed";
+  EXPECT_LT(last_valid_x, 5.0);
+  EXPECT_GT(last_valid_x, 5.0 - 2.0 * 0.15 * std::sqrt(2.0)) << "the motion stopped short of the step";
+  EXPECT_TRUE(high->si->checkMotion(high->state(5.5, 1.0).get(), high->state(5.5, 5.0).get()))
+      << "a motion along the terrace failed";
+  EXPECT_TRUE(high->si->checkMotion(high->state(1.0, 1.0).get(), high->state(4.5, 5.0).get()))
+      << "a motion below the terrace failed";
+  EXPECT_TRUE(across(*terraceScene(0.1, s_crit), nullptr)) << "a 0.1 m step failed";
+  EXPECT_TRUE(across(*terraceScene(0.2, 0.5 * M_PI), nullptr)) << "the limit is off, yet a 0.2 m step failed";
+}
+
 // cellsCrossed against a dense walk of the segment: the cells are 4-neighbours in a row,
 // from a's to b's, entered at non-decreasing times, and every cell a point of the segment
 // lies in is among them, also through lattice corners and in a UTM-sized frame.
@@ -517,6 +556,12 @@ TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
   ompl_layer::RobotBodyOptions bad = body;
   bad.length = 0.0;
   EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), bad, map), InputError);
+  for (const double s_crit : {0.0, -0.1, std::nan("")}) {
+    ompl_layer::RobotBodyOptions no_slope = body;
+    no_slope.s_crit = s_crit;
+    EXPECT_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), no_slope, map), InputError)
+        << "s_crit " << s_crit;
+  }
   EXPECT_THROW(TerrainValidityChecker(si, nullptr, std::make_shared<ObstacleSet>()), InputError);
   EXPECT_THROW(TerrainValidityChecker(si, terrain, nullptr), InputError);
 }
@@ -529,6 +574,7 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.height, robot.height);
   EXPECT_EQ(body.padding, robot.padding);
   EXPECT_EQ(body.h_crit, TraversabilityModel{}.h_crit);
+  EXPECT_EQ(body.s_crit, TraversabilityModel{}.s_crit);
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

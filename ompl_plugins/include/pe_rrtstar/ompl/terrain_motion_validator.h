@@ -23,7 +23,10 @@ namespace pe_rrtstar::ompl_layer {
 /// resolution the Surf-Plane radius r, every cell lies inside its node's plane disc (its
 /// corners are r from the node), so every point of the segment is inside the disc of a
 /// node that judged it; and motions through the same ground share the nodes' cached
-/// estimates instead of each estimating new points. The body is posed at points at most
+/// estimates instead of each estimating new points. Between two neighbouring nodes the
+/// S-Plane may rise or fall by at most the lattice side times tan(RobotBodyOptions::s_crit)
+/// (the body's): a step, or a low rock's flank, fits no plane but shows as a rise from the
+/// plane on one side of it to the plane on the other. The body is posed at points at most
 /// `resolution` apart, each on the S-Plane of the cell it lies in, extended to the point
 /// (TerrainValidityChecker::bodyFreeAlongMotion). The estimate-free checks
 /// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run first at points at

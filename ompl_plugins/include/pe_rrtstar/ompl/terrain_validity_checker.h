@@ -26,6 +26,13 @@ struct RobotBodyOptions {
   /// penetrable). Keep it equal to the estimator's TraversabilityModel::h_crit (default
   /// equal, by test).
   double h_crit = 0.3;
+  /// Steepest slope the robot climbs, rad: along a motion the S-Planes of two neighbouring
+  /// lattice nodes may differ in height by at most the nodes' distance times tan(s_crit)
+  /// (TerrainMotionValidator). Each plane's own slope is limited by the estimator; this
+  /// limits the rise between planes, where a rock's flank or a bank stands. Keep it equal
+  /// to the estimator's TraversabilityModel::s_crit (default equal, by test); >= π/2 turns
+  /// the check off.
+  double s_crit = 0.5236;
   /// Added to both sides of the box across the heading for the rigid-point test (the box
   /// tested is length × (width + 2·padding) × height): room for the sideways
   /// path-following error, where a motion passes rigid structure. Along the heading the
