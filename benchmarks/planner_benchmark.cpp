@@ -8,6 +8,7 @@
 //                 [--warm-up S]   (part 1: an untimed solve of S s on the same estimator,
 //                                  then clear(), before each run: no estimate is cold)
 //                 [--terrain-lattice 0|1]   (TerrainProblemInputs::terrain_on_lattice, 0)
+//                 [--rise-across 0|1]   (RobotBodyOptions::rise_across, [robot] rise_across, 1)
 //
 // Part 1, PE-RRT* alone, one run per planner seed 1..runs, each `--time` seconds (5 s):
 //   first  = wall time from solve() to the first exact solution (the estimator and
@@ -83,6 +84,7 @@ struct Options {
   double padding = pe_rrtstar::RobotConfig{}.padding;  ///< the body's safety margin (m)
   double warm_up = 0.0;  ///< > 0: part 1 solves this long untimed first, on the same estimator (s)
   bool terrain_lattice = false;  ///< true: vertices read the terrain at their lattice node
+  bool rise_across = pe_rrtstar::RobotConfig{}.rise_across;  ///< motions bound the rise beside them too
 };
 
 // "a=1,b=2" -> planner entries a = 1 and b = 2; exits with a message on an entry without '='.
@@ -107,7 +109,8 @@ Options parseOptions(int argc, char** argv) {
   if (argc % 2 == 0) {
     std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
                  "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N] "
-                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S] [--terrain-lattice 0|1]\n";
+                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S] [--terrain-lattice 0|1] "
+                 "[--rise-across 0|1]\n";
     std::exit(2);
   }
   for (const auto& [key, value] : args) {
@@ -126,6 +129,7 @@ Options parseOptions(int argc, char** argv) {
     else if (key == "--padding") o.padding = std::stod(value);
     else if (key == "--warm-up") o.warm_up = std::stod(value);
     else if (key == "--terrain-lattice") o.terrain_lattice = value != "0";
+    else if (key == "--rise-across") o.rise_across = value != "0";
     else {
       std::cerr << "bench_planner: unknown option " << key << "\n";
       std::exit(2);
@@ -168,6 +172,7 @@ Problem makeProblem(const SceneInputs& in, const std::string& planner_name, cons
   p.estimator = std::make_shared<pe_rrtstar::SPlaneEstimator>(in.map, in.scene.trajectory, in.params);
   pl::TerrainProblemInputs inputs = pl::sceneProblemInputs(in.scene, p.estimator, in.map, in.params);
   inputs.body.padding = o.padding;
+  inputs.body.rise_across = o.rise_across;
   inputs.check_endpoint_terrain = false;  // PrevMap's view may reject an endpoint: a failed run
   inputs.terrain_on_lattice = o.terrain_lattice;
   const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);

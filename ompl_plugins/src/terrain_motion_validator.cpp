@@ -8,6 +8,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -95,6 +96,7 @@ class TerrainMotionValidator::SegmentChecks {
     const TerrainEstimate e = v_.checker_->estimator()->estimate(node.x(), node.y());
     if (!e.traversable()) return cells_[c].entry;
     heights_[c] = e.support.z;
+    if (v_.checker_->body().rise_across && !sidesClimbable(c)) return cells_[c].entry;
     for (unsigned int k = first_body_[c]; k < first_body_[c + 1] && bodyTime(k) < limit; ++k)
       if (!v_.checker_->bodyFreeAlongMotion(at(bodyTime(k)), yaw_, e, v_.reach())) return bodyTime(k);
     return std::numeric_limits<double>::infinity();
@@ -105,6 +107,24 @@ class TerrainMotionValidator::SegmentChecks {
   // steps to a side neighbour). The rise between two planes is what a step or a rock's
   // flank shows in the estimates: each plane fits its own side of it, level enough.
   bool riseClimbable(std::size_t c) const { return std::abs(heights_[c] - heights_[c - 1]) <= max_rise_; }
+  // Whether every side neighbour of cell c (its four lattice neighbours but the walk's
+  // previous and next cells) with a surface lies within the climbable rise of c's S-Plane:
+  // the body's width covers those cells too (RobotBodyOptions::rise_across).
+  bool sidesClimbable(std::size_t c) const {
+    const double side = v_.side_;
+    const Eigen::Vector2d& node = cells_[c].node;
+    const double i = std::round(node.x() / side), j = std::round(node.y() / side);
+    const std::array<Eigen::Vector2d, 4> around = {Eigen::Vector2d((i + 1) * side, j * side),
+                                                   Eigen::Vector2d((i - 1) * side, j * side),
+                                                   Eigen::Vector2d(i * side, (j + 1) * side),
+                                                   Eigen::Vector2d(i * side, (j - 1) * side)};
+    for (const Eigen::Vector2d& n : around) {
+      if ((c > 0 && n == cells_[c - 1].node) || (c + 1 < cells_.size() && n == cells_[c + 1].node)) continue;
+      const TerrainEstimate e = v_.checker_->estimator()->estimate(n.x(), n.y());
+      if (e.has_surface && !(std::abs(e.support.z - heights_[c]) <= max_rise_)) return false;
+    }
+    return true;
+  }
 
  private:
   double bodyTime(unsigned int k) const { return static_cast<double>(k) / body_steps_; }

@@ -112,6 +112,7 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
   body.width = robot.width;
   body.height = robot.height;
   body.padding = robot.padding;
+  body.rise_across = robot.rise_across;
   body.h_crit = parameters.traversability.h_crit;
   body.s_crit = parameters.traversability.s_crit;
   return body;

@@ -115,7 +115,8 @@ void readRobot(PlanConfig& c) {
     else if (e->key == "width") c.robot.width = positive(*e);
     else if (e->key == "height") c.robot.height = positive(*e);
     else if (e->key == "padding") c.robot.padding = nonNegative(*e);
-    else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding)");
+    else if (e->key == "rise_across") c.robot.rise_across = boolean(*e);
+    else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding, rise_across)");
   }
 }
 

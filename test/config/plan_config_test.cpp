@@ -68,6 +68,9 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   const std::string bad = errorOf(path, {"problem.terrain_lattice=yes"});
   EXPECT_NE(bad.find("terrain_lattice"), std::string::npos) << bad;
   EXPECT_NE(bad.find("not a boolean (true, false, 1 or 0)"), std::string::npos) << bad;
+  EXPECT_TRUE(PlanConfig::read(path, {}).robot.rise_across);
+  EXPECT_FALSE(PlanConfig::read(path, {"robot.rise_across=false"}).robot.rise_across);
+  EXPECT_NE(errorOf(path, {"robot.rise_across=2"}).find("rise_across"), std::string::npos);
 }
 
 TEST(PlanConfig, UnknownSectionsKeysAndBadValuesNameFileLineAndKey) {

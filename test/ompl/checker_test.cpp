@@ -165,6 +165,15 @@ class RecordingTerrain : public test::AnalyticTerrain {
   mutable std::size_t requests_ = 0;
 };
 
+// The body limits of the tests of the walk's own nodes: rise_across off, so that a motion
+// asks for nothing beside its cells (RiseAcrossBoundsTheRiseToTheNodesBesideTheMotion
+// counts those).
+ompl_layer::RobotBodyOptions alongOnly() {
+  ompl_layer::RobotBodyOptions body;
+  body.rise_across = false;
+  return body;
+}
+
 // A motion asks about its end and the node of each lattice cell it crosses, each once
 // (its body checks reuse their cell's estimate): along an axis one location per
 // √2·resolution, on random segments about half as many as the resolution/2 check points of
@@ -172,7 +181,7 @@ class RecordingTerrain : public test::AnalyticTerrain {
 TEST(TerrainMotionValidator, AMotionAsksEachCellItCrossesOnce) {
   const double resolution = 0.15;
   const auto terrain = std::make_shared<RecordingTerrain>();
-  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution};
+  const test::Scene scene{terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, resolution, alongOnly()};
   const auto mv = std::dynamic_pointer_cast<ompl_layer::TerrainMotionValidator>(scene.si->getMotionValidator());
   ASSERT_NE(mv, nullptr);
   const auto stepsOf = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -235,6 +244,44 @@ TEST(TerrainMotionValidator, AMotionMayNotRiseBetweenNodesMoreSteeplyThanSCrit) 
       << "a motion below the terrace failed";
   EXPECT_TRUE(across(*terraceScene(0.1, s_crit), nullptr)) << "a 0.1 m step failed";
   EXPECT_TRUE(across(*terraceScene(0.2, 0.5 * M_PI), nullptr)) << "the limit is off, yet a 0.2 m step failed";
+}
+
+// With rise_across (the default) the walked nodes' side neighbours count too: a motion along
+// the foot of the terrace's 0.2 m step, its nodes one lattice column below it (x = 4.88 m
+// against the step at 5 m), fails with it and passes without; a motion away from the step
+// passes, having asked for its end, its cells and their four lattice neighbours, no more.
+TEST(TerrainMotionValidator, RiseAcrossBoundsTheRiseToTheNodesBesideTheMotion) {
+  auto terrain = std::make_shared<RecordingTerrain>();
+  terrain->gx = 0.0;
+  terrain->terrace_x = 5.0;
+  terrain->terrace_height = 0.2;
+  ompl_layer::RobotBodyOptions along_only;
+  along_only.rise_across = false;
+  const test::Scene with(terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15);  // the default: on
+  const test::Scene without(terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15, along_only);
+  const auto along = [](const test::Scene& scene, double x) {
+    return scene.si->checkMotion(scene.state(x, 1.0).get(), scene.state(x, 5.0).get());
+  };
+  EXPECT_FALSE(along(with, 4.85)) << "a motion beside the step passed with rise_across";
+  EXPECT_TRUE(along(without, 4.85)) << "a motion beside the step failed without rise_across";
+  terrain->takeAsked();
+  const auto mv = std::dynamic_pointer_cast<ompl_layer::TerrainMotionValidator>(with.si->getMotionValidator());
+  ASSERT_NE(mv, nullptr);
+  const Eigen::Vector2d a(2.0, 1.1), b(3.3, 4.2);
+  ASSERT_TRUE(with.si->checkMotion(with.state(a.x(), a.y()).get(), with.state(b.x(), b.y()).get()))
+      << "a motion away from the step failed with rise_across";
+  std::set<std::pair<double, double>> expected = {{b.x(), b.y()}};
+  const double side = mv->latticeSide();
+  for (const auto& cell : mv->cellsCrossed(a, b)) {
+    const double i = std::round(cell.node.x() / side), j = std::round(cell.node.y() / side);
+    for (const auto& [di, dj] : {std::pair{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+      expected.insert({(i + di) * side, (j + dj) * side});
+  }
+  EXPECT_EQ(terrain->takeAsked(), expected);
+  ompl::base::ScopedState<> last(with.si->getStateSpace());
+  std::pair<ompl::base::State*, double> lastValid{last.get(), 0.0};
+  EXPECT_FALSE(with.si->getMotionValidator()->checkMotion(with.state(4.85, 1.0).get(), with.state(4.85, 5.0).get(),
+                                                          lastValid));
 }
 
 // cellsCrossed against a dense walk of the segment: the cells are 4-neighbours in a row,
@@ -306,7 +353,7 @@ TEST(TerrainMotionValidator, MotionsThroughTheSameGroundShareTheirEstimates) {
     terrain->lo += origin;
     terrain->hi += origin;
     const test::Scene scene{terrain, origin + Eigen::Vector2d(1.0, 1.0), origin + Eigen::Vector2d(9.0, 1.0), 0.3,
-                            resolution};
+                            resolution, alongOnly()};
     const auto at = [&](double x, double y) { return scene.state(origin.x() + x, origin.y() + y); };
     const auto mv = scene.si->getMotionValidator();
     ASSERT_TRUE(mv->checkMotion(at(1.0, 1.0).get(), at(4.0, 2.0).get()));
@@ -575,6 +622,7 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.padding, robot.padding);
   EXPECT_EQ(body.h_crit, TraversabilityModel{}.h_crit);
   EXPECT_EQ(body.s_crit, TraversabilityModel{}.s_crit);
+  EXPECT_EQ(body.rise_across, robot.rise_across);
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

@@ -20,6 +20,9 @@ struct RobotConfig {
   double width = 0.4;
   double height = 0.4;
   double padding = 0.1;  ///< Safety margin added to both sides of the box across the heading.
+  /// Motions also bound the rise to the terrain beside them, under the body
+  /// (ompl_layer::RobotBodyOptions::rise_across).
+  bool rise_across = true;
 };
 
 /// [problem]: what to plan. Paths are absolute (resolved against the file's directory).

@@ -33,6 +33,12 @@ struct RobotBodyOptions {
   /// to the estimator's TraversabilityModel::s_crit (default equal, by test); >= π/2 turns
   /// the check off.
   double s_crit = 0.5236;
+  /// Also bound the rise from each node a motion walks to its side neighbours on the
+  /// lattice (the cells beside the segment, under the padded body): a rock's flank beside
+  /// the centre line. It estimates those nodes too (issue 6's convergence about a tenth
+  /// later, the first solution twice as late; docs/benchmarks.md) and halves the paths that
+  /// meet a rock on unseen scenes (docs/reliability.md, "Unseen scenes").
+  bool rise_across = true;
   /// Added to both sides of the box across the heading for the rigid-point test (the box
   /// tested is length × (width + 2·padding) × height): room for the sideways
   /// path-following error, where a motion passes rigid structure. Along the heading the
