@@ -232,9 +232,9 @@ double TerrainMotionValidator::lastValidTime(const SegmentChecks& checks) const 
 }
 
 // The verdict only: the quick checks over the whole segment, then the end, then the cells
-// coarse to fine, each with its body points, then the rises between them. The verdict does not depend on the order (an
-// estimate depends only on its location); the cost does: half the planner's edge checks
-// fail, and a failing edge now usually fails on an early cell.
+// coarse to fine, each with its body points, then the rises between them. The verdict does
+// not depend on the order (an estimate depends only on its location); the cost does: half
+// the planner's edge checks fail, and a failing edge now usually fails on an early cell.
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   const SegmentChecks checks(*this, s1, s2);
   if (!checks.inBounds() || checks.firstQuickFailure() != 0 || !checks.endValid()) return false;

@@ -25,8 +25,10 @@ namespace pe_rrtstar::ompl_layer {
 /// node that judged it; and motions through the same ground share the nodes' cached
 /// estimates instead of each estimating new points. Between two neighbouring nodes the
 /// S-Plane may rise or fall by at most the lattice side times tan(RobotBodyOptions::s_crit)
-/// (the body's): a step, or a low rock's flank, fits no plane but shows as a rise from the
-/// plane on one side of it to the plane on the other. The body is posed at points at most
+/// (the body's): a step or a low rock's flank gives no steep plane (each plane fits one
+/// side of it) but shows as a rise from the plane on one side to the plane on the other. With RobotBodyOptions::rise_across
+/// (the default) the same bound holds from each node to its four lattice neighbours beside
+/// the segment, which the padded body covers. The body is posed at points at most
 /// `resolution` apart, each on the S-Plane of the cell it lies in, extended to the point
 /// (TerrainValidityChecker::bodyFreeAlongMotion). The estimate-free checks
 /// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run first at points at
