@@ -278,6 +278,19 @@ TEST(TerrainMotionValidator, RiseAcrossBoundsTheRiseToTheNodesBesideTheMotion) {
       expected.insert({(i + di) * side, (j + dj) * side});
   }
   EXPECT_EQ(terrain->takeAsked(), expected);
+  // Both checkMotion forms agree on motions across, along and beside the step.
+  ompl::RNG rng(3);
+  int failed = 0;
+  for (int k = 0; k < 300; ++k) {
+    const auto p = with.state(rng.uniformReal(3.5, 6.5), rng.uniformReal(0.5, 5.5));
+    const auto q = with.state(rng.uniformReal(3.5, 6.5), rng.uniformReal(0.5, 5.5));
+    std::pair<ompl::base::State*, double> lv{nullptr, 0.0};
+    const bool verdict = mv->checkMotion(p.get(), q.get());
+    EXPECT_EQ(mv->checkMotion(p.get(), q.get(), lv), verdict) << "motion " << k;
+    failed += !verdict;
+  }
+  EXPECT_GT(failed, 30);
+  EXPECT_LT(failed, 270);
   ompl::base::ScopedState<> last(with.si->getStateSpace());
   std::pair<ompl::base::State*, double> lastValid{last.get(), 0.0};
   EXPECT_FALSE(with.si->getMotionValidator()->checkMotion(with.state(4.85, 1.0).get(), with.state(4.85, 5.0).get(),
