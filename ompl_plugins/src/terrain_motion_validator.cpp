@@ -59,8 +59,6 @@ class TerrainMotionValidator::SegmentChecks {
     body_steps_ = stepsOver(length, v.resolution_);
     cells_ = v.cellsCrossed(a, b);
     heights_.assign(cells_.size(), std::numeric_limits<double>::quiet_NaN());
-    const double s_crit = v.checker_->body().s_crit;
-    max_rise_ = s_crit < 0.5 * kPi ? v.side_ * std::tan(s_crit) : std::numeric_limits<double>::infinity();
     // Cell c holds the body points k with its entry ≤ k/body_steps < the next cell's entry.
     first_body_.resize(cells_.size() + 1);
     unsigned int k = 1;
@@ -106,7 +104,7 @@ class TerrainMotionValidator::SegmentChecks {
   // both cells having passed firstFailure(). The nodes are one lattice side apart (the walk
   // steps to a side neighbour). The rise between two planes is what a step or a rock's
   // flank shows in the estimates: each plane fits its own side of it, level enough.
-  bool riseClimbable(std::size_t c) const { return std::abs(heights_[c] - heights_[c - 1]) <= max_rise_; }
+  bool riseClimbable(std::size_t c) const { return std::abs(heights_[c] - heights_[c - 1]) <= v_.max_rise_; }
   // Whether every side neighbour of cell c (its four lattice neighbours but the walk's
   // previous and next cells) with a surface lies within the climbable rise of c's S-Plane:
   // the body's width covers those cells too (RobotBodyOptions::rise_across).
@@ -121,7 +119,7 @@ class TerrainMotionValidator::SegmentChecks {
     for (const Eigen::Vector2d& n : around) {
       if ((c > 0 && n == cells_[c - 1].node) || (c + 1 < cells_.size() && n == cells_[c + 1].node)) continue;
       const TerrainEstimate e = v_.checker_->estimator()->estimate(n.x(), n.y());
-      if (e.has_surface && !(std::abs(e.support.z - heights_[c]) <= max_rise_)) return false;
+      if (e.has_surface && !(std::abs(e.support.z - heights_[c]) <= v_.max_rise_)) return false;
     }
     return true;
   }
@@ -146,7 +144,6 @@ class TerrainMotionValidator::SegmentChecks {
   std::vector<LatticeCell> cells_;
   std::vector<unsigned int> first_body_;  // by cell, and one past the last
   mutable std::vector<double> heights_;   // by cell: its S-Plane's height, once judged traversable
-  double max_rise_ = 0.0;                 // metres between neighbouring nodes' planes
 };
 
 TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformationPtr& si,
@@ -160,6 +157,8 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("terrain motion validator: resolution must be finite and > 0 m (got " +
                      std::to_string(resolution) + ")");
+  const double s_crit = checker_->body().s_crit;  // > 0, the checker validated it
+  max_rise_ = s_crit < 0.5 * kPi ? side_ * std::tan(s_crit) : std::numeric_limits<double>::infinity();
 }
 
 // The lattice's cells, walked in the order the segment enters them (Amanatides and Woo):

@@ -255,10 +255,8 @@ TEST(TerrainMotionValidator, RiseAcrossBoundsTheRiseToTheNodesBesideTheMotion) {
   terrain->gx = 0.0;
   terrain->terrace_x = 5.0;
   terrain->terrace_height = 0.2;
-  ompl_layer::RobotBodyOptions along_only;
-  along_only.rise_across = false;
   const test::Scene with(terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15);  // the default: on
-  const test::Scene without(terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15, along_only);
+  const test::Scene without(terrain, {1.0, 1.0}, {9.0, 1.0}, 0.3, 0.15, alongOnly());
   const auto along = [](const test::Scene& scene, double x) {
     return scene.si->checkMotion(scene.state(x, 1.0).get(), scene.state(x, 5.0).get());
   };

@@ -26,9 +26,10 @@ namespace pe_rrtstar::ompl_layer {
 /// estimates instead of each estimating new points. Between two neighbouring nodes the
 /// S-Plane may rise or fall by at most the lattice side times tan(RobotBodyOptions::s_crit)
 /// (the body's): a step or a low rock's flank gives no steep plane (each plane fits one
-/// side of it) but shows as a rise from the plane on one side to the plane on the other. With RobotBodyOptions::rise_across
-/// (the default) the same bound holds from each node to its four lattice neighbours beside
-/// the segment, which the padded body covers. The body is posed at points at most
+/// side of it) but shows as a rise from the plane on one side to the plane on the other.
+/// With RobotBodyOptions::rise_across (the default) the same bound holds from each node to
+/// its four lattice neighbours beside the segment, which the padded body covers. The body
+/// is posed at points at most
 /// `resolution` apart, each on the S-Plane of the cell it lies in, extended to the point
 /// (TerrainValidityChecker::bodyFreeAlongMotion). The estimate-free checks
 /// (TerrainValidityChecker::passesQuickChecks: bounds, inflation) run first at points at
@@ -73,6 +74,7 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   std::shared_ptr<const TerrainValidityChecker> checker_;
   double resolution_;
   double side_;
+  double max_rise_ = 0.0;  ///< Metres the S-Plane may rise between neighbouring nodes: side·tan(s_crit).
 };
 
 }  // namespace pe_rrtstar::ompl_layer
