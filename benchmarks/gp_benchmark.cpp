@@ -2,6 +2,7 @@
 // N = 200, on a robot's trajectory: 200 poses 0.1 m apart on a curved drive, outputs
 // (z, roll, pitch) of a smooth terrain with odometry noise.
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/gp/fit.h"
 #include "pe_rrtstar/gp/mvgpr.h"
@@ -22,7 +23,7 @@ class Gaussian {
   explicit Gaussian(std::uint64_t seed) : rng_(seed) {}
   double operator()() {
     const double u1 = 1.0 - rng_.uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * rng_.uniform());
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * rng_.uniform());
   }
 
  private:

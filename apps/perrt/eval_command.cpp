@@ -2,6 +2,7 @@
 
 #include "cli.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/metrics/metrics.h"
 #include "pe_rrtstar/metrics/path_csv.h"
 #include "pe_rrtstar/scene/ground_truth.h"
@@ -46,7 +47,7 @@ int runEval(const std::vector<std::string>& args) {
   const auto table = pe_rrtstar::readPathCsv(path_file);
   const auto path = table.xy();
   const auto m = pe_rrtstar::evaluatePath(truth, path, options);
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  constexpr double kDeg = 180.0 / pe_rrtstar::kPi;  // multiplied in, as before: degrees() rounds differently
   nlohmann::json j;
   j["path"] = path_file;
   j["waypoints"] = m.waypoints;

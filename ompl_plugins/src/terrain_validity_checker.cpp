@@ -1,5 +1,6 @@
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -67,8 +68,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   if (!estimator_) throw InputError("terrain validity checker: the estimator is null");
   if (!obstacles_) throw InputError("terrain validity checker: the obstacle set is null");
   body_.validate();
-  const double pi = 3.14159265358979323846;
-  for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(pi * i / body_.yaw_samples);
+  for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(kPi * i / body_.yaw_samples);
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
 }

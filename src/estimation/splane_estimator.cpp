@@ -2,6 +2,7 @@
 
 #include "estimate_cache.h"
 #include "workspace_pool.h"
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/estimation/fusion.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -193,7 +194,7 @@ TerrainEstimate SPlaneEstimator::computePf(double x, double y) const {
   e.slope = slopeAngle({e.support.roll, e.support.pitch});
   e.uncertainty = e.support.var_z + t.mu * (e.support.var_roll + e.support.var_pitch);
   const double cell = params_.map_resolution;
-  const double expected = M_PI * params_.surf.radius * params_.surf.radius / (cell * cell);
+  const double expected = kPi * params_.surf.radius * params_.surf.radius / (cell * cell);
   const double sparsity = std::clamp(1.0 - static_cast<double>(e.surf.points) / expected, 0.0, 1.0);
   const double tau = t.alpha_slope * e.slope / t.s_crit + t.alpha_uncertainty * e.uncertainty / t.eps_crit +
                      t.alpha_height * sparsity;

@@ -1,5 +1,6 @@
 #include "pe_rrtstar/metrics/metrics.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/common/text_io.h"
@@ -10,8 +11,6 @@
 
 namespace pe_rrtstar {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 

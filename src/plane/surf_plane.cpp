@@ -1,5 +1,6 @@
 #include "pe_rrtstar/plane/surf_plane.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/random.h"
 
@@ -258,7 +259,7 @@ Eigen::Vector2d gradientFromMoments(double points, const Eigen::Vector2d& first,
   const Eigen::Vector2d mean = covered.first / covered.area;
   const Eigen::Matrix2d spread = covered.second - covered.area * mean * mean.transpose();  // m⁴
   if (!(spread.determinant() > 1e-12 * spread.trace() * spread.trace())) return Eigen::Vector2d::Zero();
-  return M_PI * radius * radius * spread.ldlt().solve(first - points * mean);
+  return kPi * radius * radius * spread.ldlt().solve(first - points * mean);
 }
 
 // One cell of the ∇K grid: its points' count and first moment about the disc's centre
@@ -450,7 +451,7 @@ void SurfPlaneOptions::validate() const {
   if (min_points < 3) invalid("min_points", static_cast<double>(min_points), "must be at least 3");
   if (!(inlier_threshold > 0.0) || !std::isfinite(inlier_threshold))
     invalid("inlier_threshold", inlier_threshold, "must be a finite distance > 0 m");
-  if (!(max_tilt > 0.0 && max_tilt < M_PI / 2)) invalid("max_tilt", max_tilt, "must lie in (0, pi/2) rad");
+  if (!(max_tilt > 0.0 && max_tilt < kPi / 2)) invalid("max_tilt", max_tilt, "must lie in (0, pi/2) rad");
   if (max_iterations < 1) invalid("max_iterations", static_cast<double>(max_iterations), "must be at least 1");
   if (!(confidence > 0.0 && confidence < 1.0)) invalid("confidence", confidence, "must lie in (0, 1)");
   if (!(kappa_roll >= 0.0) || !std::isfinite(kappa_roll)) invalid("kappa_roll", kappa_roll, "must be finite and >= 0");

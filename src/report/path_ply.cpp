@@ -4,6 +4,7 @@
 
 #include "pe_rrtstar/common/text_io.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/report/colour_scheme.h"
 
@@ -16,7 +17,6 @@
 namespace pe_rrtstar {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kSegments = static_cast<std::size_t>(kPlyDiscSegments);
 constexpr std::size_t kVerticesPerDisc = kSegments + 1;
 

@@ -3,6 +3,7 @@
 #include "cairo_handle.h"
 #include "plan_png_parts.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/report/colour_scheme.h"
 
 #include <cstdio>
@@ -11,7 +12,6 @@
 namespace pe_rrtstar::report_detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kBarWidth = 200.0;
 constexpr double kBarHeight = 14.0;
 constexpr double kFlatGroundGrey = 0.87;  // hill shading of flat ground (see hillshadeGrey)

@@ -3,6 +3,7 @@
 #include "cairo_handle.h"
 #include "plan_png_parts.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/report/colour_scheme.h"
 
 #include <algorithm>
@@ -15,7 +16,6 @@
 namespace pe_rrtstar::report_detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Rgba kObstacleColour{0.16, 0.14, 0.13, 1.0};
 const Rgba kRingColour{0.86, 0.08, 0.08, 1.0};
 const Rgba kStartColour{0.10, 0.72, 0.18, 1.0};

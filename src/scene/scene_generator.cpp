@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/scene/sampling.h"
 #include "pe_rrtstar/scene/scene.h"
@@ -10,11 +11,8 @@
 namespace pe_rrtstar {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kSteepSlope = 35.0 * kPi / 180.0;
+constexpr double kSteepSlope = radians(35.0);
 constexpr std::uint64_t kStreamPoints = 4, kStreamDrive = 5, kStreamGoal = 6, kStreamTrees = 7;
-
-double deg(double d) { return d * kPi / 180.0; }
 
 /// The seed every stream derives from: the user's seed mixed with the preset's name
 /// (FNV-1a), so that two presets with the same seed are independent.
@@ -181,7 +179,7 @@ class DriveRules {
     const Eigen::Vector2d lo = scene_.lower.array() + 1.0, hi = scene_.upper.array() - 1.0;
     if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) return false;
     if (minClearance(scene_.terrain.obstacles(), p) < clearance_) return false;
-    if (scene_.terrain.slope(p.x(), p.y()) > deg(drive_.max_slope_deg)) return false;
+    if (scene_.terrain.slope(p.x(), p.y()) > radians(drive_.max_slope_deg)) return false;
     return scene_.terrain.vegetation(p.x(), p.y()).height <= drive_.max_vegetation;
   }
   /// Whether the straight stretch from p along heading (rad) is drivable for `length` m.
@@ -204,7 +202,7 @@ std::vector<std::pair<Eigen::Vector2d, double>> tryDrive(const Scene& scene, con
   const DriveSpec& d = scene.spec.drive;
   const double step = d.speed / d.rate;
   const double length = uniformIn(rng, d.length.lo, d.length.hi);
-  const double max_turn = deg(d.max_turn_deg);
+  const double max_turn = radians(d.max_turn_deg);
   const double lookahead = d.lookahead;
   Eigen::Vector2d p(uniformIn(rng, scene.lower.x() + 2.0, scene.upper.x() - 2.0),
                     uniformIn(rng, scene.lower.y() + 2.0, scene.upper.y() - 2.0));
@@ -213,13 +211,13 @@ std::vector<std::pair<Eigen::Vector2d, double>> tryDrive(const Scene& scene, con
   double target = heading;
   std::vector<std::pair<Eigen::Vector2d, double>> drive{{p, heading}};
   for (double s = 0.0; s < length; s += step) {
-    target += deg(d.heading_walk_deg) * standardNormal(rng);
+    target += radians(d.heading_walk_deg) * standardNormal(rng);
     if (!rules.allowsAhead(p, target, lookahead)) {
       bool found = false;
       for (int m = 1; m <= 12 && !found; ++m)
         for (const double sign : {1.0, -1.0})
-          if (!found && rules.allowsAhead(p, target + sign * deg(15.0 * m), lookahead)) {
-            target += sign * deg(15.0 * m);
+          if (!found && rules.allowsAhead(p, target + sign * radians(15.0 * m), lookahead)) {
+            target += sign * radians(15.0 * m);
             found = true;
           }
       if (!found) return {};
@@ -371,7 +369,7 @@ void terrainStatistics(Scene& scene) {
       ++total;
     }
   scene.stats.steep_area_share = double(steep) / double(std::max<std::size_t>(total, 1));
-  scene.stats.max_slope_deg = max_slope * 180.0 / kPi;
+  scene.stats.max_slope_deg = degrees(max_slope);
   const double lambda = scene.spec.vegetation.grass_penetration;
   scene.stats.hidden_ground_bound = lambda > 0.0 ? std::exp(-scene.options.dense_vegetation / lambda) : 0.0;
 }

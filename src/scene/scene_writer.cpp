@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/map/cloud_file.h"
 #include "pe_rrtstar/scene/grid.h"
@@ -95,7 +96,7 @@ json obstaclesJson(const SceneTerrain& t, const Eigen::Vector3d& o) {
   for (const SteepHazard& h : t.hazards())
     hazards.push_back({{"kind", "steep_mound"}, {"x", h.mound.x + o.x()}, {"y", h.mound.y + o.y()},
                        {"amplitude", h.mound.amplitude}, {"sigma", h.mound.sigma},
-                       {"max_slope_deg", h.max_slope * 180.0 / 3.14159265358979323846}});
+                       {"max_slope_deg", degrees(h.max_slope)}});
   json bushes = json::array();
   for (const Bush& b : t.bushes())
     bushes.push_back({{"x", b.x + o.x()}, {"y", b.y + o.y()}, {"radius", b.radius}, {"height", b.height}});

@@ -1,5 +1,6 @@
 #include "pe_rrtstar/scene/terrain.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/scene/sampling.h"
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 namespace pe_rrtstar {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kBumpCutoff = 4.0;  // bumps are truncated at 4σ
 constexpr std::uint64_t kStreamGround = 1, kStreamVegetation = 2, kStreamObstacles = 3;
 
@@ -17,7 +17,6 @@ double signedDraw(SplitMix64& rng, const Range& r) {
   const double a = draw(rng, r);
   return rng.uniform() < 0.5 ? -a : a;
 }
-double deg(double d) { return d * kPi / 180.0; }
 double smoothstep01(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
@@ -69,7 +68,7 @@ SceneTerrain SceneTerrain::generate(const PresetSpec& spec, std::uint64_t seed, 
   // Ground.
   SplitMix64 g(mixSeed(seed, kStreamGround));
   const GroundSpec& gs = spec.ground;
-  const double slope = deg(draw(g, gs.base_slope_deg));
+  const double slope = radians(draw(g, gs.base_slope_deg));
   const double dir = uniformIn(g, 0.0, 2.0 * kPi);
   t.plane_gradient_ = std::tan(slope) * Eigen::Vector2d(std::cos(dir), std::sin(dir));
   for (int k = 0; k < gs.bumps; ++k) {
@@ -86,7 +85,7 @@ SceneTerrain SceneTerrain::generate(const PresetSpec& spec, std::uint64_t seed, 
   for (int k = 0; k < gs.steep_mounds; ++k) {
     const Eigen::Vector2d c = drawPoint(g, lower, upper, 3.0);
     const double amplitude = draw(g, gs.steep_amplitude);
-    const double steepest = deg(draw(g, gs.steep_slope_deg));
+    const double steepest = radians(draw(g, gs.steep_slope_deg));
     // The steepest flank of A·exp(−r²/2σ²) is at r = σ with gradient A·e^{−1/2}/σ.
     const double sigma = amplitude * std::exp(-0.5) / std::tan(steepest);
     const GroundBump mound{c.x(), c.y(), amplitude, sigma};

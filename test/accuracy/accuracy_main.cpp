@@ -3,9 +3,9 @@
 
 #include "accuracy_study.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/scene/preset.h"
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -22,11 +22,9 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-double deg(double rad) { return rad * 180.0 / M_PI; }
-
 void row(const char* preset, const char* what, const study::ModeErrors& m) {
-  std::printf("| %s | %s | %zu | %.1f | %.2f | %.2f | %zu |\n", preset, what, m.points, 100.0 * m.rmse_z, deg(m.rmse_roll),
-              deg(m.rmse_pitch), m.no_surface);
+  std::printf("| %s | %s | %zu | %.1f | %.2f | %.2f | %zu |\n", preset, what, m.points, 100.0 * m.rmse_z, degrees(m.rmse_roll),
+              degrees(m.rmse_pitch), m.no_surface);
 }
 
 // A whole decimal integer >= minimum, or std::invalid_argument naming the option.

@@ -1,5 +1,6 @@
 #include "accuracy_study.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
@@ -106,7 +107,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   for (const auto& o : truth.obstacles()) {
     if (o.kind != "tree") continue;
     for (int k = 0; k < 40; ++k) {
-      const double a = 2.0 * M_PI * rng.uniform(), rho = (o.radius + r) * std::sqrt(rng.uniform());
+      const double a = 2.0 * kPi * rng.uniform(), rho = (o.radius + r) * std::sqrt(rng.uniform());
       const TerrainEstimate e = pe.estimate(o.x + rho * std::cos(a), o.y + rho * std::sin(a));
       ++out.trunk_queries;
       out.trunk_flagged += e.obstacle || !e.has_surface;

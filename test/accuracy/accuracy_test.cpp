@@ -4,6 +4,7 @@
 // assertions are regression bounds at the measured level, not the target.
 #include "accuracy_study.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,8 +26,8 @@ TEST_P(AccuracyOnPreset, ObstacleAndHeightTargetsAngleBounds) {
   EXPECT_LE(a.pe_far.rmse_z, 0.03);
   EXPECT_LE(3.0 * a.pe_far.rmse_z, a.pf_far.rmse_z);
   EXPECT_LE(a.pe_near.rmse_z, a.pro_near.rmse_z) << "near the drive no worse than proprioception";
-  EXPECT_LE(a.pe_far.rmse_roll, 5.0 * M_PI / 180);  // seed 1 measures 2.1-3.1 deg
-  EXPECT_LE(a.pe_far.rmse_pitch, 5.0 * M_PI / 180);
+  EXPECT_LE(a.pe_far.rmse_roll, radians(5.0));  // seed 1 measures 2.1-3.1 deg
+  EXPECT_LE(a.pe_far.rmse_pitch, radians(5.0));
 }
 
 // Seed 1 of the preset with the default parameters and with one switch flipped.
@@ -73,9 +74,9 @@ TEST_P(AccuracyOnPreset, TiltTrendDoesNotReadTheMapEdgeAsATilt) {
   const std::vector<double> e = mapEdgeAngleErrors(GetParam(), 1, {EstimatorParameters{}, without});
   ASSERT_EQ(e.size(), 2u);
   ASSERT_TRUE(std::isfinite(e[0]) && std::isfinite(e[1]));
-  std::cout << "  " << GetParam() << ", within 0.1 m of the map's edge: fused angle RMSE " << e[0] * 180 / M_PI
-            << " deg with the tilt trend, " << e[1] * 180 / M_PI << " deg without\n";
-  EXPECT_LT(e[0], 2.0 * e[1]) << "with " << e[0] * 180 / M_PI << " deg, without " << e[1] * 180 / M_PI << " deg";
+  std::cout << "  " << GetParam() << ", within 0.1 m of the map's edge: fused angle RMSE " << degrees(e[0])
+            << " deg with the tilt trend, " << degrees(e[1]) << " deg without\n";
+  EXPECT_LT(e[0], 2.0 * e[1]) << "with " << degrees(e[0]) << " deg, without " << degrees(e[1]) << " deg";
 }
 
 // calibrate_angles (off by default) against the truth, on the Surf-Plane as the paper fits

@@ -1,5 +1,6 @@
 #include "pe_rrtstar/estimation/splane_estimator.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "test_clouds.h"
 
@@ -74,7 +75,7 @@ TEST_F(SPlaneEstimatorTest, FindsTheGroundUnderGrass) {
       const TerrainEstimate e = pe.estimate(x, y);
       ASSERT_TRUE(e.has_surface) << x << " " << y;
       EXPECT_NEAR(e.support.z, ground(x), 0.03) << x << " " << y;
-      EXPECT_NEAR(e.support.pitch, -std::atan(kSlope), 2.0 * M_PI / 180) << x << " " << y;
+      EXPECT_NEAR(e.support.pitch, -std::atan(kSlope), radians(2.0)) << x << " " << y;
       EXPECT_NEAR(e.vegetation_height, kGrass, 0.03);
       EXPECT_FALSE(e.obstacle) << x << " " << y;
       EXPECT_TRUE(e.traversable()) << x << " " << y << " tau " << e.traversability;
@@ -158,7 +159,7 @@ TEST(SPlaneEstimatorSlope, SteeperThanSCritIsNotTraversable) {
   const TraversabilityModel limits;
   for (const EstimatorMode mode : {EstimatorMode::kPe, EstimatorMode::kPf, EstimatorMode::kPro}) {
     for (const double deg : {20.0, 35.0}) {
-      const double slope = deg * M_PI / 180.0;
+      const double slope = radians(deg);
       const SPlaneEstimator est(mode == EstimatorMode::kPro ? nullptr : slopeMap(slope), contourDrive(slope),
                                 parameters(mode));
       const TerrainEstimate e = est.estimate(0.3, 0.2);

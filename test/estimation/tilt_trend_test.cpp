@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/estimation/external_perception.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -83,7 +84,7 @@ TEST(TiltTrend, TheBoundIsTheSteepestLeastSquaresTiltOfALayer) {
     return std::make_pair(Eigen::Vector2d(c(1), c(2)).norm(), mean / n);
   };
   const auto [step_tilt, step_mean] = fit([](double x, double) { return x > 0.0 ? 0.2 : 0.0; });
-  EXPECT_NEAR(step_tilt, 16.0 * step_mean / (3.0 * M_PI * r), 0.01 * step_tilt);
+  EXPECT_NEAR(step_tilt, 16.0 * step_mean / (3.0 * kPi * r), 0.01 * step_tilt);
   EXPECT_GT(step_tilt, 1.6 * step_mean / r);
   const auto [rim_tilt, rim_mean] =
       fit([r](double x, double y) { return std::hypot(x, y) > 0.97 * r && std::abs(std::atan2(y, x)) < 0.3 ? 1.0 : 0.0; });

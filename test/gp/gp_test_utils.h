@@ -1,6 +1,7 @@
 #pragma once
 // Seeded sampling helpers of the gp tests (platform-independent: SplitMix64 + Box–Muller).
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/random.h"
 
 #include <Eigen/Cholesky>
@@ -18,7 +19,7 @@ class Normal {
   double operator()() {
     const double u1 = 1.0 - rng_.uniform();  // (0, 1]
     const double u2 = rng_.uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
   }
   double uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform(); }
 

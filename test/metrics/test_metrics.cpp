@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/metrics/metrics.h"
 #include "pe_rrtstar/metrics/path_csv.h"
@@ -13,7 +14,6 @@ namespace pe_rrtstar {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 /// The plane z = a·x + b·y + c on [−5, 5]², with exact normals, vegetation `veg`.
 GroundTruth plane(double a, double b, double c, std::function<double(double, double)> veg = {},
@@ -50,13 +50,13 @@ TEST(metricsPath, PolylineAcrossTheSlopeAndAlongIt) {
 
 TEST(metricsPath, MeanSlopeIsWeightedByLength) {
   // Level for x < 0, 30° for x > 0 (a kink); the path spends equal 2D length on each.
-  const double k = std::tan(30.0 * kPi / 180.0);
+  const double k = std::tan(radians(30.0));
   const GroundTruth t = GroundTruth::sample(
       {-5, -5}, {5, 5}, 0.05, [=](double x, double) { return x > 0 ? k * x : 0.0; },
       [=](double x, double) { return x > 0 ? Eigen::Vector3d(-k, 0, 1) : Eigen::Vector3d(0, 0, 1); }, {}, {});
   const PathMetrics m = evaluatePath(t, {{-3, 1}, {3, 1}});
-  EXPECT_NEAR(m.max_slope, 30.0 * kPi / 180.0, 1e-9);
-  EXPECT_NEAR(m.length_3d, 3.0 + 3.0 / std::cos(30.0 * kPi / 180.0), 1e-3);
+  EXPECT_NEAR(m.max_slope, radians(30.0), 1e-9);
+  EXPECT_NEAR(m.length_3d, 3.0 + 3.0 / std::cos(radians(30.0)), 1e-3);
   // 3D-length weighted: (3·0 + 3.464·30°) / 6.464, up to the one grid cell of the kink.
   EXPECT_NEAR(m.mean_slope, (3.0 / std::cos(kPi / 6) * kPi / 6) / m.length_3d, 0.01);
 }

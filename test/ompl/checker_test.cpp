@@ -1,5 +1,6 @@
 #include "analytic_terrain.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/traversability.h"
@@ -243,7 +244,7 @@ TEST(TerrainMotionValidator, AMotionMayNotRiseBetweenNodesMoreSteeplyThanSCrit) 
   EXPECT_TRUE(high->si->checkMotion(high->state(1.0, 1.0).get(), high->state(4.5, 5.0).get()))
       << "a motion below the terrace failed";
   EXPECT_TRUE(across(*terraceScene(0.1, s_crit), nullptr)) << "a 0.1 m step failed";
-  EXPECT_TRUE(across(*terraceScene(0.2, 0.5 * M_PI), nullptr)) << "the limit is off, yet a 0.2 m step failed";
+  EXPECT_TRUE(across(*terraceScene(0.2, 0.5 * kPi), nullptr)) << "the limit is off, yet a 0.2 m step failed";
 }
 
 // With rise_across (the default) the walked nodes' side neighbours count too: a motion along
@@ -546,7 +547,7 @@ TEST_F(BodyChecker, PaddingWidensTheBoxAcrossTheHeading) {
 // face is there only 0.13 m above the ground) but hits the trunk's base, which the rigid
 // points above stand for.
 TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
-  const SlopeScene scene = slopeScene(std::tan(25.0 * 3.14159265358979323846 / 180.0), 0.0, 0.05, {{2.0, 2.0, 0.05, 1.0}});
+  const SlopeScene scene = slopeScene(std::tan(radians(25.0)), 0.0, 0.05, {{2.0, 2.0, 0.05, 1.0}});
   ompl_layer::RobotBodyOptions body;
   body.padding = 0.0;
   const TerrainValidityChecker checker(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), body, scene.map);
@@ -580,12 +581,12 @@ TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
     // States where the box's ends and corners reach the obstacle, nodes up to `reach` away
     // (every tenth beyond it): a node's footprint alone would miss some of their points.
     const Eigen::Vector2d obstacle = i % 2 == 0 ? Eigen::Vector2d(2.0, 2.0) : Eigen::Vector2d(2.6, 1.5);
-    const double angle = rng.uniformReal(-3.14159, 3.14159), distance = rng.uniformReal(0.3, 0.7);
+    const double angle = rng.uniformReal(-kPi, kPi), distance = rng.uniformReal(0.3, 0.7);
     s[0] = obstacle.x() + distance * std::cos(angle);
     s[1] = obstacle.y() + distance * std::sin(angle);
     const double spread = i % 10 == 0 ? 2.0 * r : 0.5 * r;
     const Eigen::Vector2d node(s[0] + rng.uniformReal(-spread, spread), s[1] + rng.uniformReal(-spread, spread));
-    const double yaw = rng.uniformReal(-3.14159, 3.14159);
+    const double yaw = rng.uniformReal(-kPi, kPi);
     const bool expected = uncached.isValidAlongMotion(s.get(), yaw, node, true, reach);
     const bool at_yaw = uncached.isValid(s.get(), yaw), alone = uncached.isValid(s.get());
     for (int ask = 0; ask < 2; ++ask) {

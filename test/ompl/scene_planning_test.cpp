@@ -5,6 +5,7 @@
 // are 30, 20 and 40 m at 2 cm); the estimator is told the map resolution (pf's sparsity
 // term uses it), nothing else is changed from the defaults `perrt plan` uses on a scene.
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/metrics/metrics.h"
 #include "pe_rrtstar/ompl/path_cost.h"
@@ -173,7 +174,7 @@ bool validUnderPe(const TestScene& s, const std::vector<Eigen::Vector2d>& path) 
 void print(const std::string& what, const RunResult& r) {
   std::cout << "  " << what << ": exact " << r.exact << ", length_3d " << r.metrics.length_3d << " m, pe cost "
             << r.pe_cost << ", min clearance " << r.metrics.min_clearance << " m, collision "
-            << r.metrics.collision << ", max slope " << r.metrics.max_slope * 180.0 / M_PI
+            << r.metrics.collision << ", max slope " << pe_rrtstar::degrees(r.metrics.max_slope)
             << " deg, max vegetation " << r.metrics.max_vegetation << " m\n";
 }
 
@@ -196,7 +197,7 @@ class ScenePlanning : public ::testing::Test {
 // (0.3·(1 − cos 30°) = 0.04 m) and a centimetre of the trunk returns' range noise. A rock's
 // rim lower than h_crit is passable to the body like vegetation, so for rocks the robot
 // radius does not hold in every run (measured): that is counted and printed.
-constexpr double kSlopeMargin = 5.0 * M_PI / 180.0;
+constexpr double kSlopeMargin = pe_rrtstar::radians(5.0);
 constexpr double kTrunkClearance = 0.25;
 
 // Smallest 2D clearance of the path to the surface of any tree (m; +inf without trees).

@@ -1,5 +1,6 @@
 #include "pe_rrtstar/plane/surf_plane.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "test_clouds.h"
 
@@ -11,8 +12,6 @@
 
 namespace pe_rrtstar {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Expected roll/pitch of z = z0 + gx·x + gy·y.
 RollPitch expectedOrientation(double gx, double gy) { return rollPitchFromGradient({gx, gy}); }
@@ -30,8 +29,8 @@ TEST(SurfPlane, NoiseFreeTiltedPlanesAreExact) {
       const SurfPlane p = fitAt(pts, cx + 0.013, cy - 0.007);
       ASSERT_TRUE(p.valid()) << gx << " " << gy;
       const RollPitch want = expectedOrientation(gx, gy);
-      EXPECT_NEAR(p.roll, want.roll, 0.1 * kDeg);
-      EXPECT_NEAR(p.pitch, want.pitch, 0.1 * kDeg);
+      EXPECT_NEAR(p.roll, want.roll, radians(0.1));
+      EXPECT_NEAR(p.pitch, want.pitch, radians(0.1));
       EXPECT_NEAR(p.z(), 1.5 + gx * 0.013 - gy * 0.007, 1e-3);
       EXPECT_NEAR(p.center.x(), cx + 0.013, 1e-12);
       EXPECT_GT(p.normal.z(), 0.0);
@@ -50,8 +49,8 @@ TEST(SurfPlane, UtmScaleCloudFitsAsAccuratelyAsNearTheOrigin) {
   const SurfPlane a = fitAt(near, 1.004, 1.998);
   const SurfPlane b = fitAt(far, 1.004 + shift.x(), 1.998 + shift.y());
   ASSERT_TRUE(a.valid() && b.valid());
-  EXPECT_NEAR(a.roll, b.roll, 0.01 * kDeg);
-  EXPECT_NEAR(a.pitch, b.pitch, 0.01 * kDeg);
+  EXPECT_NEAR(a.roll, b.roll, radians(0.01));
+  EXPECT_NEAR(a.pitch, b.pitch, radians(0.01));
   EXPECT_NEAR(a.z() + shift.z(), b.z(), 1e-4);
   EXPECT_NEAR(a.var_z, b.var_z, 1e-3 * a.var_z);
   EXPECT_EQ(a.points, b.points);
@@ -72,8 +71,8 @@ TEST(SurfPlane, TrunkFillingThirtyPercentOfTheDiscDoesNotTiltThePlane) {
     const SurfPlane p = fitAt(pts, 0.0, 0.0, o);
     ASSERT_TRUE(p.valid());
     const RollPitch want = expectedOrientation(gx, gy);
-    EXPECT_NEAR(p.roll, want.roll, 1.0 * kDeg) << offset.transpose();
-    EXPECT_NEAR(p.pitch, want.pitch, 1.0 * kDeg) << offset.transpose();
+    EXPECT_NEAR(p.roll, want.roll, radians(1.0)) << offset.transpose();
+    EXPECT_NEAR(p.pitch, want.pitch, radians(1.0)) << offset.transpose();
     EXPECT_NEAR(p.z(), 0.0, 0.01);
     EXPECT_GT(p.var_z, 0.01) << "the trunk shows in the roughness";
   }
@@ -226,7 +225,7 @@ std::vector<Eigen::Vector3d> layer(double gx, double gy, Returns returns, double
 // no gradient from a disc half past the map's edge, where the plain first moment of the
 // points would read a steep one.
 TEST(SurfPlane, DensityGradientFollowsTheChangeOfPointDensity) {
-  const double expected = M_PI * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);
+  const double expected = kPi * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);
   Eigen::Vector2d sum = Eigen::Vector2d::Zero(), uniform_sum = Eigen::Vector2d::Zero();
   const int seeds = 10;
   for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
@@ -290,7 +289,7 @@ TEST(SurfPlane, NotMeasuringTheDensityGradientLeavesTheRestOfTheFit) {
 // higher than rigid_height above the plane, so they are left out with their area, and ∇K
 // stays the grass's.
 TEST(SurfPlane, ATrunkInTheWiderDiscIsLeftOutOfTheDensityGradient) {
-  const double expected = M_PI * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);  // as in the test above
+  const double expected = kPi * 0.15 * 0.15 * 10.0 / (0.02 * 0.02);  // as in the test above
   const Eigen::Vector2d at(0.19, 0.0);  // the trunk's side is 0.16-0.22 m from the query
   SurfPlaneOptions keep_all;
   keep_all.rigid_height = INFINITY;
@@ -337,7 +336,7 @@ TEST(SurfPlane, AWiderTiltDiscKeepsTheGradientsMeanAndLowersItsNoise) {
     sum_wide += b.density_gradient;
   }
   const Eigen::Vector2d mean_own = sum_own / seeds, mean_wide = sum_wide / seeds;
-  const double expected = M_PI * 0.15 * 0.15 * 5.0 / (0.02 * 0.02);
+  const double expected = kPi * 0.15 * 0.15 * 5.0 / (0.02 * 0.02);
   EXPECT_NEAR(mean_wide.x(), mean_own.x(), 0.15 * expected);
   EXPECT_GT(mean_wide.x(), 0.8 * expected);
   double var_own = 0.0, var_wide = 0.0;
@@ -371,7 +370,7 @@ TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
     sum_wide += b.normal - truth;
   }
   const double rms_own = std::sqrt(sq_own / seeds), rms_wide = std::sqrt(sq_wide / seeds);
-  std::cout << "tilt error RMS: own disc " << rms_own * 180.0 / M_PI << "°, 1.5 radii " << rms_wide * 180.0 / M_PI
+  std::cout << "tilt error RMS: own disc " << degrees(rms_own) << "°, 1.5 radii " << degrees(rms_wide)
             << "°; bias own " << (sum_own / seeds).transpose() << ", wide " << (sum_wide / seeds).transpose() << "\n";
   EXPECT_LT(rms_wide, 0.7 * rms_own);
   // The refits take vertical residuals, as the returns scatter: no bias beyond a third of
@@ -418,8 +417,8 @@ TEST(SurfPlane, RefineBandFollowingTheSpreadLowersTheTiltError) {
     wide2 += std::pow(a.roll - want.roll, 2) + std::pow(a.pitch - want.pitch, 2);
     narrow2 += std::pow(b.roll - want.roll, 2) + std::pow(b.pitch - want.pitch, 2);
   }
-  EXPECT_LT(wide2, 0.5 * narrow2) << "RMS tilt error " << std::sqrt(wide2 / 30) / kDeg << " against "
-                                  << std::sqrt(narrow2 / 30) / kDeg << " deg";
+  EXPECT_LT(wide2, 0.5 * narrow2) << "RMS tilt error " << degrees(std::sqrt(wide2 / 30)) << " against "
+                                  << degrees(std::sqrt(narrow2 / 30)) << " deg";
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
@@ -20,7 +21,6 @@ namespace pe_rrtstar {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("pe_rrtstar_test_scene_" + name);
@@ -106,7 +106,7 @@ TEST_F(sceneHillside, TrajectoryLiesOnTheTrueGroundWithinItsNoise) {
   const DriveSpec& d = scene_->spec.drive;
   const auto poses = readTumFile((*dir_ / "trajectory.tum").string(), {10, 1e-3});
   ASSERT_EQ(poses.size(), scene_->trajectory.size());
-  const double tan_max = std::tan(d.max_slope_deg * kPi / 180.0);
+  const double tan_max = std::tan(radians(d.max_slope_deg));
   // 5σ of the z noise plus the height change under 5σ of the xy noise on the steepest slope.
   const double z_tol = 5.0 * d.height_noise + tan_max * 5.0 * std::sqrt(2.0) * d.position_noise + 1e-3;
   // 5σ of a rotation-noise component, plus the change of the normal over the xy noise.
@@ -127,7 +127,7 @@ TEST_F(sceneHillside, TrajectoryLiesOnTheTrueGroundWithinItsNoise) {
     if (i + 1 < poses.size()) {
       const Eigen::Vector2d step = scene_->true_drive[i + 1] - scene_->true_drive[i];
       EXPECT_GT((p.orientation * Eigen::Vector3d::UnitX()).head<2>().normalized().dot(step.normalized()),
-                std::cos(d.max_turn_deg * kPi / 180.0 + angle_tol));
+                std::cos(radians(d.max_turn_deg) + angle_tol));
     }
     if (i > 0) {
       EXPECT_NEAR(p.t - poses[i - 1].t, 1.0 / d.rate, 1e-9);
@@ -144,7 +144,7 @@ TEST_F(sceneHillside, DriveAvoidsObstaclesSteepGroundAndBushesAndCrossesGrass) {
   EXPECT_GE(scene_->stats.drive_vegetation_share, d.min_vegetation_share);
   for (const Eigen::Vector2d& p : scene_->true_drive) {
     EXPECT_GE(minClearance(truth_->obstacles(), p), d.clearance - 1e-9);
-    EXPECT_LE(truth_->slope(p.x(), p.y()), d.max_slope_deg * kPi / 180.0 + 0.01);
+    EXPECT_LE(truth_->slope(p.x(), p.y()), radians(d.max_slope_deg) + 0.01);
     EXPECT_LE(truth_->vegetationHeight(p.x(), p.y()), d.max_vegetation + 0.01);
   }
   EXPECT_EQ(scene_->start, scene_->true_drive.back());
@@ -191,10 +191,10 @@ TEST_F(sceneHillside, StraightLineToTheGoalIsBlockedAndTheGoalIsDrivable) {
     const Eigen::Vector2d p = s + t * (g - s);
     steepest = std::max(steepest, truth_->slope(p.x(), p.y()));
   }
-  EXPECT_TRUE(through_obstacle || steepest > 35.0 * kPi / 180.0);
+  EXPECT_TRUE(through_obstacle || steepest > radians(35.0));
   EXPECT_GE((g - s).norm(), 0.5 * 20.0);
   EXPECT_GE(minClearance(truth_->obstacles(), g), scene_->spec.drive.clearance);
-  EXPECT_LE(truth_->slope(g.x(), g.y()), scene_->spec.drive.max_slope_deg * kPi / 180.0 + 0.01);
+  EXPECT_LE(truth_->slope(g.x(), g.y()), radians(scene_->spec.drive.max_slope_deg) + 0.01);
 }
 
 TEST_F(sceneHillside, GroundTruthFilesMatchTheAnalyticTerrain) {

@@ -1,3 +1,4 @@
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/scene/sampling.h"
 #include "pe_rrtstar/scene/terrain.h"
 
@@ -8,7 +9,6 @@
 namespace pe_rrtstar {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 SceneTerrain terrainOf(const std::string& preset, std::uint64_t seed) {
   const PresetSpec spec = presetSpec(preset);
@@ -70,12 +70,12 @@ TEST(sceneTerrain, SteepHazardsExceed35Degrees) {
     const SceneTerrain t = terrainOf(preset, 11);
     EXPECT_EQ(static_cast<int>(t.hazards().size()), presetSpec(preset).ground.steep_mounds) << preset;
     for (const SteepHazard& h : t.hazards()) {
-      EXPECT_GT(h.max_slope, 35.0 * kPi / 180.0);
+      EXPECT_GT(h.max_slope, radians(35.0));
       double steepest = 0.0;
       for (int a = 0; a < 360; ++a)
-        steepest = std::max(steepest, t.slope(h.mound.x + h.mound.sigma * std::cos(a * kPi / 180),
-                                              h.mound.y + h.mound.sigma * std::sin(a * kPi / 180)));
-      EXPECT_GT(steepest, 35.0 * kPi / 180.0) << preset;
+        steepest = std::max(steepest, t.slope(h.mound.x + h.mound.sigma * std::cos(radians(a)),
+                                              h.mound.y + h.mound.sigma * std::sin(radians(a))));
+      EXPECT_GT(steepest, radians(35.0)) << preset;
     }
   }
 }

@@ -1,5 +1,6 @@
 #include "test_clouds.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/random.h"
 
 #include <cmath>
@@ -14,7 +15,7 @@ double gaussian(std::uint64_t& state) {
   state = rng.next();
   const double u1 = 1.0 - rng.uniform();
   const double u2 = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
 std::vector<Eigen::Vector3d> tiltedPlane(double cx, double cy, double half, double spacing, double z0, double gx,
@@ -34,10 +35,10 @@ std::vector<Eigen::Vector3d> tiltedPlane(double cx, double cy, double half, doub
 std::vector<Eigen::Vector3d> trunk(double cx, double cy, double radius, double z_bottom, double z_top,
                                    double spacing) {
   std::vector<Eigen::Vector3d> pts;
-  const int around = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * radius / spacing)));
+  const int around = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * radius / spacing)));
   for (double z = z_bottom; z <= z_top; z += spacing) {
     for (int k = 0; k < around; ++k) {
-      const double a = 2.0 * M_PI * k / around;
+      const double a = 2.0 * kPi * k / around;
       pts.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a), z);
     }
   }
