@@ -1,5 +1,6 @@
 #include "pe_rrtstar/ompl/terrain_motion_validator.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
@@ -16,8 +17,6 @@
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
 
@@ -109,16 +108,13 @@ class TerrainMotionValidator::SegmentChecks {
   // previous and next cells) with a surface lies within the climbable rise of c's S-Plane:
   // the body's width covers those cells too (RobotBodyOptions::rise_across).
   bool sidesClimbable(std::size_t c) const {
-    const double side = v_.side_;
-    const Eigen::Vector2d& node = cells_[c].node;
-    const double i = std::round(node.x() / side), j = std::round(node.y() / side);
-    const std::array<Eigen::Vector2d, 4> around = {Eigen::Vector2d((i + 1) * side, j * side),
-                                                   Eigen::Vector2d((i - 1) * side, j * side),
-                                                   Eigen::Vector2d(i * side, (j + 1) * side),
-                                                   Eigen::Vector2d(i * side, (j - 1) * side)};
-    for (const Eigen::Vector2d& n : around) {
-      if ((c > 0 && n == cells_[c - 1].node) || (c + 1 < cells_.size() && n == cells_[c + 1].node)) continue;
-      const TerrainEstimate e = v_.checker_->estimator()->estimate(n.x(), n.y());
+    const std::array<std::int64_t, 2>& at = cells_[c].index;
+    const std::array<std::array<std::int64_t, 2>, 4> around = {
+        {{at[0] + 1, at[1]}, {at[0] - 1, at[1]}, {at[0], at[1] + 1}, {at[0], at[1] - 1}}};
+    for (const std::array<std::int64_t, 2>& n : around) {
+      if ((c > 0 && n == cells_[c - 1].index) || (c + 1 < cells_.size() && n == cells_[c + 1].index)) continue;
+      const Eigen::Vector2d node = v_.nodeAt(n);
+      const TerrainEstimate e = v_.checker_->estimator()->estimate(node.x(), node.y());
       if (e.has_surface && !(std::abs(e.support.z - heights_[c]) <= v_.max_rise_)) return false;
     }
     return true;
@@ -191,17 +187,17 @@ std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCr
     next[axis] = du[axis] != 0.0 ? (boundary - ua[axis]) / du[axis] : std::numeric_limits<double>::infinity();
     delta[axis] = du[axis] != 0.0 ? std::abs(1.0 / du[axis]) : std::numeric_limits<double>::infinity();
   }
-  const auto node = [&] { return Eigen::Vector2d(cell[0] * side_, cell[1] * side_); };
+
   const std::int64_t crossings = std::abs(last[0] - cell[0]) + std::abs(last[1] - cell[1]);
   std::vector<LatticeCell> cells;
   cells.reserve(static_cast<std::size_t>(crossings) + 1);
-  cells.push_back({node(), 0.0});
+  cells.push_back({nodeAt({cell[0], cell[1]}), 0.0, {cell[0], cell[1]}});
   for (std::int64_t n = 0; n < crossings; ++n) {
     const int axis = cell[0] == last[0] ? 1 : cell[1] == last[1] ? 0 : (next[0] <= next[1] ? 0 : 1);
     const double entry = std::clamp(next[axis], cells.back().entry, 1.0);
     cell[axis] += step[axis];
     next[axis] += delta[axis];
-    cells.push_back({node(), entry});
+    cells.push_back({nodeAt({cell[0], cell[1]}), entry, {cell[0], cell[1]}});
   }
   return cells;
 }

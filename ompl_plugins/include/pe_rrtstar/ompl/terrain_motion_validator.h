@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -53,11 +55,13 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   /// = √2·resolution metres; node (i, j) is at (i·side, j·side).
   double latticeSide() const { return side_; }
 
-  /// A lattice cell a segment crosses: its node (input frame, metres) and the segment's
-  /// parameter in [0, 1] where it enters the cell (0 for the first).
+  /// A lattice cell a segment crosses: its node (input frame, metres), the node's lattice
+  /// index (node = index·side), and the segment's parameter in [0, 1] where it enters the
+  /// cell (0 for the first).
   struct LatticeCell {
     Eigen::Vector2d node;
     double entry;
+    std::array<std::int64_t, 2> index;
   };
   /// The cells the segment a→b crosses, in order, a's first and b's last.
   /// \throws InputError if a or b is not finite or the segment crosses more than 10⁸ cells.
@@ -67,6 +71,10 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   class SegmentChecks;
   /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.
   double reach() const { return resolution_; }
+  /// The node of lattice index (i, j), metres.
+  Eigen::Vector2d nodeAt(const std::array<std::int64_t, 2>& index) const {
+    return {static_cast<double>(index[0]) * side_, static_cast<double>(index[1]) * side_};
+  }
   /// The time of the last quick-check point before the first failing check, in order; 1
   /// when every check passes.
   double lastValidTime(const SegmentChecks& checks) const;
