@@ -103,17 +103,23 @@ bool planeFromMoments(const Moments& m, Plane& plane) {
 // over float columns are vectorised.
 struct Columns {
   Eigen::ArrayXf x, y, z;
-  void assign(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& offset) {
-    const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+  // Columns of n points, the k-th being point(k) (an Eigen::Vector3f).
+  template <class Point>
+  void fill(Eigen::Index n, const Point& point) {
     x.resize(n);
     y.resize(n);
     z.resize(n);
     for (Eigen::Index k = 0; k < n; ++k) {
-      const Eigen::Vector3f p = (points[static_cast<std::size_t>(k)].cast<double>() - offset).cast<float>();
+      const Eigen::Vector3f p = point(k);
       x(k) = p.x();
       y(k) = p.y();
       z(k) = p.z();
     }
+  }
+  void assign(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& offset) {
+    fill(static_cast<Eigen::Index>(points.size()), [&](Eigen::Index k) -> Eigen::Vector3f {
+      return (points[static_cast<std::size_t>(k)].cast<double>() - offset).cast<float>();
+    });
   }
 };
 
@@ -295,16 +301,10 @@ class Footprint {
     }
     members_.resize(pts.size());
     for (std::uint32_t i = 0; i < pts.size(); ++i) members_[count_[cell_of_[i]]++] = i;
-    const Eigen::Index n = static_cast<Eigen::Index>(pts.size());
-    points_.x.resize(n);
-    points_.y.resize(n);
-    points_.z.resize(n);
-    for (Eigen::Index k = 0; k < n; ++k) {  // coordinates in cell order
-      const Eigen::Vector3d& p = pts[members_[static_cast<std::size_t>(k)]];
-      points_.x(k) = static_cast<float>(p.x());
-      points_.y(k) = static_cast<float>(p.y());
-      points_.z(k) = static_cast<float>(p.z());
-    }
+    // The coordinates in cell order.
+    points_.fill(static_cast<Eigen::Index>(pts.size()), [&](Eigen::Index k) -> Eigen::Vector3f {
+      return pts[members_[static_cast<std::size_t>(k)]].cast<float>();
+    });
   }
 
   std::size_t occupiedCells() const { return occupied_.size(); }
