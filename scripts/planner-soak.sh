@@ -10,6 +10,8 @@
 #    does, a segment's end where it is and the node of every cell of the lattice of side
 #    sqrt(2) plane_radius that it crosses.
 # Counts, without failing (issue 6's safety, reported for the record):
+#  - runs with no exact path within TIME_LIMIT (listed NOT EXACT, or NO PATH when the
+#    planner wrote no report);
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
 #    plus the body check's 0.1 m padding, the strip its padded box sweeps), the vegetation
@@ -52,7 +54,7 @@ for ((i = 0; i < runs; ++i)); do
   if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then
     echo "CRASH: $p seed $seed exit $rc"; tail -5 "$work/log"; crashes=$((crashes + 1)); continue
   fi
-  [ -f "$out/report.json" ] || { failed=$((failed + 1)); continue; }
+  [ -f "$out/report.json" ] || { echo "NO PATH: $p seed $seed"; failed=$((failed + 1)); continue; }
   verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
 import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
@@ -100,7 +102,7 @@ print("check")
 PY
 )
   case "$verdict" in
-    not-exact) failed=$((failed + 1)); continue ;;
+    not-exact) echo "NOT EXACT: $p seed $seed"; failed=$((failed + 1)); continue ;;
     check) ;;
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;
   esac
