@@ -106,6 +106,11 @@ plan "goal outside the map" --set problem.goal.y=-50
 plan "start NaN" --set problem.start.x=nan
 row "start on an obstacle (garden tree trunk)" plan "$work/g/scene.cfg" --quiet --set planner.time_limit=0.5 \
   --set problem.start.x=-2.676 --set problem.start.y=-0.047
+row "start beside a tree (the padded body over the trunk)" plan "$work/g/scene.cfg" --quiet \
+  --set planner.time_limit=0.5 --set problem.start.x=1.523 --set problem.start.y=-1.512
+row "the same with start_escape 0" plan "$work/g/scene.cfg" --quiet --set planner.time_limit=0.5 \
+  --set problem.start.x=1.523 --set problem.start.y=-1.512 --set problem.start_escape=0
+plan "start_escape 2" --set problem.start_escape=2
 row "goal unreachable (wall across the map)" plan "$cfg" --quiet --set planner.time_limit=1 \
   --set "problem.map=$work/wall.ply" --set problem.start.x=-3 --set problem.start.y=0 \
   --set problem.goal.x=3 --set problem.goal.y=0

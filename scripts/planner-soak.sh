@@ -11,7 +11,8 @@
 #    sqrt(2) plane_radius that it crosses.
 # Counts, without failing (issue 6's safety, reported for the record):
 #  - runs with no exact path within TIME_LIMIT (listed NOT EXACT, or NO PATH when the
-#    planner wrote no report);
+#    planner wrote no report), and exact runs planned from an escaped start (START ESCAPE:
+#    the start failed the checks, [problem] start_escape);
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
 #    plus the body check's 0.1 m padding, the strip its padded box sweeps), the vegetation
@@ -37,7 +38,7 @@ for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
-crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0
+crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0 escapes=0
 for ((i = 0; i < runs; ++i)); do
   preset="${presets[$((i % ${#presets[@]}))]}"
   scene_seed=$((1 + (i / ${#presets[@]}) % scenes))
@@ -69,7 +70,10 @@ step = float(c["estimator"].get("plane_radius", "0.15")) if c.has_section("estim
 pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
-if any(w["tau"] >= 1 for w in r["path"]): print("waypoint-tau>=1"); sys.exit()
+# After a start escape (report.json's start_escape) the move from the start is not checked:
+# the planner's path begins at the second waypoint.
+if r.get("start_escape"): pts = pts[1:]
+if any(w["tau"] >= 1 for w in r["path"][len(r["path"]) - len(pts):]): print("waypoint-tau>=1"); sys.exit()
 side = step * math.sqrt(2.0)
 def cells(a, b):  # TerrainMotionValidator::cellsCrossed, step for step in the same doubles
     ua = (a[0] / side + 0.5, a[1] / side + 0.5); ub = (b[0] / side + 0.5, b[1] / side + 0.5)
@@ -107,6 +111,9 @@ PY
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;
   esac
   exact=$((exact + 1))
+  if python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1])).get("start_escape") else 1)' "$out/report.json"; then
+    echo "START ESCAPE: $p seed $seed"; escapes=$((escapes + 1))
+  fi
   problem=""
   for q in check dense; do
     "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
@@ -149,6 +156,6 @@ PY
   esac
   rm -rf "$out"
 done
-echo "runs $runs: exact $exact, not exact $failed, crashes $crashes, invalid exact paths $bad;" \
+echo "runs $runs: exact $exact (from an escaped start $escapes), not exact $failed, crashes $crashes, invalid exact paths $bad;" \
   "unsafe against the ground truth $unsafe, tau >= 1 only between check points $between"
 [ $crashes -eq 0 ] && [ $bad -eq 0 ]

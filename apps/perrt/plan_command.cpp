@@ -92,10 +92,14 @@ RunStats solveWithProgress(ompl::base::Planner& planner, double time_limit, bool
   return stats;
 }
 
+/// The robot's path: the planner's solution, after the move from the configured start when
+/// the problem plans from a point near it (empty without a solution).
 std::vector<Eigen::Vector2d> solutionWaypoints(const PlanningProblem& p) {
   const auto path = p.pdef->getSolutionPath();
   if (!path) return {};
-  return pe_rrtstar::ompl_layer::waypoints(*path->as<ompl::geometric::PathGeometric>());
+  std::vector<Eigen::Vector2d> w = pe_rrtstar::ompl_layer::waypoints(*path->as<ompl::geometric::PathGeometric>());
+  if (p.start_escape) w.insert(w.begin(), p.start_escape->from);
+  return w;
 }
 
 /// The solution passes the space's own PathGeometric::check(), with every obstacle the
@@ -183,6 +187,10 @@ int runPlan(const std::vector<std::string>& args) {
   const PlanningProblem problem = makeProblem(config, inputs, registry, config.planner.name);
   std::cout << "perrt plan: " << config.planner.name << " for " << config.planner.time_limit << " s from ("
             << config.problem.start.transpose() << ") to (" << config.problem.goal.transpose() << ")\n";
+  if (const auto& escape = problem.start_escape)
+    std::cout << "perrt plan: the start " << escape->reason << "; planning from (" << escape->to.transpose() << "), "
+              << (escape->to - escape->from).norm() << " m away (problem.start_escape = " << config.problem.start_escape
+              << " m)\n";
   const RunStats stats = solveWithProgress(*problem.planner, config.planner.time_limit, !quiet);
 
   const bool exact = problem.pdef->hasExactSolution();
@@ -201,6 +209,12 @@ int runPlan(const std::vector<std::string>& args) {
   report["exact"] = exact;
   const bool path_valid = solutionPassesCheck(problem);
   report["path_valid"] = path_valid;
+  report["start_escape"] = nullptr;
+  if (const auto& escape = problem.start_escape)
+    report["start_escape"] = {{"from", {{"x", escape->from.x()}, {"y", escape->from.y()}}},
+                              {"to", {{"x", escape->to.x()}, {"y", escape->to.y()}}},
+                              {"distance", (escape->to - escape->from).norm()},
+                              {"reason", escape->reason}};
   report["path_length"] = length3d(path);
   report["path_cost"] = std::isfinite(cost) ? nlohmann::json(cost) : nlohmann::json(nullptr);
   report["planning_time_s"] = stats.planning_time_s;

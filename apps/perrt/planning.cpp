@@ -114,12 +114,14 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   in.start = config.problem.start;
   in.goal = config.problem.goal;
   in.threshold = config.problem.threshold;
+  in.start_escape = config.problem.start_escape;
   in.terrain_on_lattice = config.problem.terrain_lattice;
   in.origin = config.file.source();
   pe_rrtstar::ompl_layer::TerrainProblem problem = pe_rrtstar::ompl_layer::makeTerrainProblem(in);
   p.obstacles = problem.obstacles;
   p.si = problem.si;
   p.pdef = problem.pdef;
+  p.start_escape = problem.start_escape;
   p.planner = registry.allocate(planner_name, p.si, problem.planner_context);
   if (undeclared == UndeclaredParameters::kSkip)
     p.undeclared_parameters = pe_rrtstar::ompl_layer::setDeclaredPlannerParameters(*p.planner, config.planner.parameters);

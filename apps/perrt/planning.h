@@ -6,12 +6,14 @@
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
 #include "pe_rrtstar/ompl/planner_registry.h"
+#include "pe_rrtstar/ompl/terrain_problem.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,8 @@ struct PlanningProblem {
   ompl::base::ProblemDefinitionPtr pdef;
   ompl::base::PlannerPtr planner;
   double estimator_seconds = 0.0;  ///< Fitting the estimator's GPs.
+  /// Set when pdef plans from a point near the configured start (TerrainProblem's).
+  std::optional<pe_rrtstar::ompl_layer::StartEscape> start_escape;
   /// [planner] entries the planner does not declare (only with UndeclaredParameters::kSkip).
   std::vector<pe_rrtstar::IniEntry> undeclared_parameters;
 };

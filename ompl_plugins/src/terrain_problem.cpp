@@ -1,5 +1,6 @@
 #include "pe_rrtstar/ompl/terrain_problem.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/config/plan_config.h"
@@ -12,7 +13,9 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -38,6 +41,9 @@ void validateInputs(const TerrainProblemInputs& in) {
   if (!std::isfinite(in.threshold) || !(in.threshold > 0.0))
     throw InputError(in.origin + ": the goal threshold must be finite and > 0 m (got " + formatShortest(in.threshold) +
                      ")");
+  if (!(in.start_escape >= 0.0 && in.start_escape <= 1.0))
+    throw InputError(in.origin + ": start_escape must lie in [0, 1] m, a move under the robot (got " +
+                     formatShortest(in.start_escape) + ")");
 }
 
 // The estimator the checker, objective and terrain planners read.
@@ -47,32 +53,103 @@ std::shared_ptr<const TerrainEstimator> problemEstimator(const TerrainProblemInp
                                                    LatticeTerrainEstimator::sideForResolution(in.motion_resolution));
 }
 
-// Start and goal must lie in the bounds and be traversable there, as `estimator` reads
-// them: a clear error beats a planner that silently finds nothing.
-void checkEndpoint(const char* what, const Eigen::Vector2d& p, const TerrainProblemInputs& in,
-                   const TerrainEstimator& estimator) {
-  std::string where = in.origin + ": the " + what + " " + point(p);
+void checkInBounds(const std::string& where, const Eigen::Vector2d& p, const TerrainProblemInputs& in) {
   if (!p.allFinite() || (p.array() < in.lower.array()).any() || (p.array() > in.upper.array()).any())
     throw InputError(where + " lies outside the planning bounds " + point(in.lower) + " – " + point(in.upper));
-  if (!in.check_endpoint_terrain) return;
-  if (const auto* lattice = dynamic_cast<const LatticeTerrainEstimator*>(&estimator)) {
-    const Eigen::Vector2d node = lattice->nodeOf(p.x(), p.y());
-    where += " (read at its terrain lattice node " + point(node) + ")";
-  }
-  const TerrainEstimate e = estimator.estimate(p.x(), p.y());
-  if (!e.has_surface) throw InputError(where + " has no surface in the map");
-  if (e.obstacle) throw InputError(where + " is on an obstacle");
-  if (e.traversability >= 1.0)
-    throw InputError(where + " is not traversable (tau = " + std::to_string(e.traversability) + ")");
 }
 
-ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in,
+// " (read at its terrain lattice node (x, y))" when `estimator` reads `p` there, else "".
+std::string latticeNote(const Eigen::Vector2d& p, const TerrainEstimator& estimator) {
+  const auto* lattice = dynamic_cast<const LatticeTerrainEstimator*>(&estimator);
+  return lattice ? " (read at its terrain lattice node " + point(lattice->nodeOf(p.x(), p.y())) + ")" : "";
+}
+
+// What makes the terrain at `p` unfit for an endpoint, as `estimator` reads it ("" if
+// nothing): a clear error beats a planner that silently finds nothing.
+std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& estimator) {
+  const TerrainEstimate e = estimator.estimate(p.x(), p.y());
+  if (!e.has_surface) return "has no surface in the map";
+  if (e.obstacle) return "is on an obstacle";
+  if (e.traversability >= 1.0) return "is not traversable (tau = " + std::to_string(e.traversability) + ")";
+  return "";
+}
+
+// What keeps every planner from leaving `p` ("" if nothing): its terrain, the state check
+// (with no obstacle found yet, that is the body) and the motion check of the state's own
+// lattice cell, which every motion out of it crosses first (a zero-length motion checks
+// just that cell: its node's terrain and the rises beside it).
+std::string startProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
+                         const TerrainEstimator& estimator) {
+  const std::string terrain = terrainProblem(p, estimator);
+  if (!terrain.empty()) return terrain;
+  ompl::base::ScopedState<> s(si.getStateSpace());
+  s[0] = p.x();
+  s[1] = p.y();
+  if (!si.satisfiesBounds(s.get())) return "lies outside the planning bounds";
+  if (!si.isValid(s.get())) return "fails the state check (the robot body meets a rigid map point at some heading)";
+  if (!si.checkMotion(s.get(), s.get())) return "fails the motion check of its own terrain lattice cell";
+  return "";
+}
+
+// The nearest point within `radius` of `start` that startProblem() passes, searched on
+// rings at most 5 cm apart (radius / ring count exactly), each walked every 5 cm of arc
+// or less from angle 0 counter-clockwise; none when no such point exists.
+std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, double radius,
+                                                  const ompl::base::SpaceInformation& si,
+                                                  const TerrainEstimator& estimator) {
+  constexpr double kStep = 0.05;  // m
+  const int rings = static_cast<int>(std::ceil(radius / kStep - 1e-9));
+  for (int k = 1; k <= rings; ++k) {
+    const double r = radius * k / rings;
+    const int around = std::max(6, static_cast<int>(std::ceil(2.0 * kPi * r / kStep)));
+    for (int j = 0; j < around; ++j) {
+      const double a = 2.0 * kPi * j / around;
+      const Eigen::Vector2d p = start + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      if (startProblem(p, si, estimator).empty()) return p;
+    }
+  }
+  return std::nullopt;
+}
+
+// The start the planners plan from: `in.start` when startProblem() passes it; else, with
+// in.start_escape > 0, the nearest point within it that passes (recorded in `escape`);
+// else an InputError naming the problem, unless !in.check_endpoint_terrain: then the
+// planner gets the start as it is.
+Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
+                             const TerrainEstimator& estimator, std::optional<StartEscape>& escape) {
+  const std::string where = in.origin + ": the start " + point(in.start);
+  checkInBounds(where, in.start, in);
+  const std::string problem = startProblem(in.start, si, estimator);
+  if (problem.empty()) return in.start;
+  if (in.start_escape > 0.0) {
+    if (const auto to = nearestUsableStart(in.start, in.start_escape, si, estimator)) {
+      escape = StartEscape{in.start, *to, problem};
+      return *to;
+    }
+  }
+  if (!in.check_endpoint_terrain) return in.start;
+  const bool terrain = !terrainProblem(in.start, estimator).empty();
+  const std::string message = where + (terrain ? latticeNote(in.start, estimator) : "") + " " + problem;
+  if (!(in.start_escape > 0.0)) throw InputError(message);
+  throw InputError(message + ", and no point within start_escape = " + formatShortest(in.start_escape) +
+                   " m of it passes the checks");
+}
+
+void checkGoal(const TerrainProblemInputs& in, const TerrainEstimator& estimator) {
+  const std::string where = in.origin + ": the goal " + point(in.goal);
+  checkInBounds(where, in.goal, in);
+  if (!in.check_endpoint_terrain) return;
+  const std::string terrain = terrainProblem(in.goal, estimator);
+  if (!terrain.empty()) throw InputError(where + latticeNote(in.goal, estimator) + " " + terrain);
+}
+
+ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in, const Eigen::Vector2d& from,
                                                 const ompl::base::SpaceInformationPtr& si,
                                                 const ompl::base::OptimizationObjectivePtr& objective) {
   auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
   ompl::base::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
   for (int i = 0; i < 2; ++i) {
-    start[i] = in.start[i];
+    start[i] = from[i];
     goal[i] = in.goal[i];
   }
   pdef->addStartState(start);
@@ -94,10 +171,10 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   const std::shared_ptr<const TerrainEstimator> estimator = problemEstimator(in);
   installTerrainChecking(p.si, estimator, p.obstacles, in.body, in.map, in.motion_resolution);
   p.si->setup();
-  checkEndpoint("start", in.start, in, *estimator);
-  checkEndpoint("goal", in.goal, in, *estimator);
+  const Eigen::Vector2d from = plannedStart(in, *p.si, *estimator, p.start_escape);
+  checkGoal(in, *estimator);
   p.objective = std::make_shared<TraversabilityObjective>(p.si, estimator);
-  p.pdef = makeDefinition(in, p.si, p.objective);
+  p.pdef = makeDefinition(in, from, p.si, p.objective);
   p.planner_context.estimator = estimator;
   p.planner_context.obstacles = p.obstacles;
   p.planner_context.prev_map.map = in.map;

@@ -81,6 +81,53 @@ TEST_F(PerrtPlan, RunsEveryBaselineByName) {
   }
 }
 
+// The robot stands beside a tree, its padded body over the trunk at some headings: the
+// start fails the state check. With problem.start_escape (default 0.3 m) perrt plans from
+// the nearest point that passes and the path begins with the move there; with 0 the start
+// is an error that names the check. A garden scene: its trees, 0.2 m from each trunk, until
+// one gives that start (the scene is seeded; generator changes may pick another tree).
+TEST(PerrtPlanStartEscape, AStartBesideATreeIsLeftByTheNearestPointThatPasses) {
+  test::TempDir dir;
+  const auto g = perrt("scene --preset garden --seed 1 --size 12 12 --resolution 0.05 --out '" + dir.path("g") + "'");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  std::ifstream obstacles_file(dir.path("g/obstacles.json"));
+  const auto obstacles = nlohmann::json::parse(obstacles_file)["obstacles"];
+  const std::string cfg = "'" + dir.path("g/scene.cfg") + "'";
+  std::string start;
+  double x = 0.0, y = 0.0;
+  for (const auto& o : obstacles) {
+    if (o["kind"] != "tree") continue;
+    x = o["x"].get<double>() + o["radius"].get<double>() + 0.2;
+    y = o["y"].get<double>();
+    start = " --set problem.start.x=" + std::to_string(x) + " --set problem.start.y=" + std::to_string(y);
+    const auto r = perrt("plan " + cfg + start + " --quiet --set problem.start_escape=0 --set 'output.dir=" +
+                         dir.path("no") + "'");
+    if (r.err.find("fails the state check") == std::string::npos) continue;
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("the start ("), std::string::npos) << r.err;
+    break;
+  }
+  ASSERT_FALSE(start.empty()) << "no tree in the scene";
+  const std::string o = dir.path("escape");
+  const auto r = perrt("plan " + cfg + start + " --quiet --set planner.time_limit=1 --set 'output.dir=" + o + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("perrt plan: the start fails the state check"), std::string::npos) << r.out;
+  std::ifstream report_file(o + "/report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  const auto& escape = report["start_escape"];
+  ASSERT_TRUE(escape.is_object()) << report.dump(1);
+  EXPECT_DOUBLE_EQ(escape["from"]["x"].get<double>(), std::stod(std::to_string(x)));
+  EXPECT_GT(escape["distance"].get<double>(), 0.0);
+  EXPECT_LE(escape["distance"].get<double>(), 0.3 + 1e-9);
+  EXPECT_TRUE(report["path_valid"].get<bool>());  // the planner's path, from the escape point
+  const auto& path = report["path"];
+  ASSERT_GE(path.size(), 3u);  // the start, the escape point, ...
+  EXPECT_DOUBLE_EQ(path[0]["x"].get<double>(), escape["from"]["x"].get<double>());
+  EXPECT_DOUBLE_EQ(path[0]["y"].get<double>(), escape["from"]["y"].get<double>());
+  EXPECT_DOUBLE_EQ(path[1]["x"].get<double>(), escape["to"]["x"].get<double>());
+  EXPECT_DOUBLE_EQ(path[1]["y"].get<double>(), escape["to"]["y"].get<double>());
+}
+
 // `perrt benchmark` gives one configuration to several planners: each gets the [planner]
 // keys it declares (path_bias is PE-RRT*'s, RRTstar has none), and a key that none of
 // them declares is a typo that stops the benchmark before any run.

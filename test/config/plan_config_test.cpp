@@ -71,6 +71,13 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   EXPECT_TRUE(PlanConfig::read(path, {}).robot.rise_across);
   EXPECT_FALSE(PlanConfig::read(path, {"robot.rise_across=false"}).robot.rise_across);
   EXPECT_NE(errorOf(path, {"robot.rise_across=2"}).find("rise_across"), std::string::npos);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).problem.start_escape, 0.3);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=0"}).problem.start_escape, 0.0);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=1"}).problem.start_escape, 1.0);
+  for (const char* v : {"-0.1", "1.5", "nan"}) {
+    const std::string e = errorOf(path, {std::string("problem.start_escape=") + v});
+    EXPECT_NE(e.find("start_escape"), std::string::npos) << v << ": " << e;
+  }
 }
 
 TEST(PlanConfig, UnknownSectionsKeysAndBadValuesNameFileLineAndKey) {

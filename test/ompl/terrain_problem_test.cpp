@@ -3,8 +3,11 @@
 #include "pe_rrtstar/ompl/terrain_problem.h"
 
 #include "analytic_terrain.h"
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/config/plan_config.h"
 #include "pe_rrtstar/estimation/lattice_terrain_estimator.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/prev_map_rrtstar.h"
 #include "pe_rrtstar/ompl/terrain_motion_validator.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
@@ -129,6 +132,58 @@ TEST(TerrainProblem, APlannerSolvesTheBuiltProblem) {
   ompl::RNG::setSeed(1);
   const auto p = makeTerrainProblem(inputsOn(test::wallTerrain()));
   expectPERRTstarSolves(p);
+}
+
+// A start on the edge of a wall disc (an obstacle to the estimator): the robot stands there,
+// so the problem plans from the nearest point within start_escape that passes the checks,
+// and says so; without the escape, or too far in, it is the error it was.
+TEST(TerrainProblem, AStartThatFailsTheChecksEscapesToTheNearestPointThatPasses) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto in = inputsOn(test::wallTerrain());
+  in.start = {5.2, 2.0};  // 0.1 m inside the disc at (5, 2), radius 0.3
+  in.goal = {9.0, 2.0};
+  const auto p = makeTerrainProblem(in);
+  ASSERT_TRUE(p.start_escape.has_value());
+  EXPECT_EQ(p.start_escape->from, in.start);
+  EXPECT_EQ(p.start_escape->reason, "is on an obstacle");
+  const Eigen::Vector2d to = p.start_escape->to;
+  const double moved = (to - in.start).norm();
+  EXPECT_GE(moved, 0.1 - 1e-9);  // the disc's edge is 0.1 m away
+  EXPECT_LE(moved, in.start_escape + 1e-9);
+  ASSERT_EQ(p.pdef->getStartStateCount(), 1u);
+  const ompl::base::State* s = p.pdef->getStartState(0);
+  EXPECT_EQ(ompl_layer::positionOf(s), to);
+  EXPECT_TRUE(p.si->isValid(s));
+  EXPECT_TRUE(p.si->checkMotion(s, s));  // its own lattice cell passes: motions can leave it
+  // Nearest: no point of the disc of half that distance passes (every 1 cm on 8 rays).
+  for (int k = 1; 0.01 * k < 0.5 * moved; ++k)
+    for (int a = 0; a < 8; ++a) {
+      const Eigen::Vector2d q = in.start + 0.01 * k * Eigen::Vector2d(std::cos(a * kPi / 4), std::sin(a * kPi / 4));
+      EXPECT_TRUE(in.estimator->estimate(q.x(), q.y()).obstacle) << q.transpose();
+    }
+  ompl::RNG::setSeed(1);
+  expectPERRTstarSolves(p);
+
+  in.start_escape = 0.0;
+  expectError(in, {"the start (5.2, 2) is on an obstacle"});
+  EXPECT_EQ(errorOf(in).find("start_escape"), std::string::npos) << errorOf(in);
+  in.start = {5.0, 2.0};  // the disc's centre: 0.3 m from its edge
+  in.start_escape = 0.2;
+  expectError(in, {"the start (5, 2) is on an obstacle, and no point within start_escape = 0.2 m of it passes"});
+  in.check_endpoint_terrain = false;  // left to the planner, from where it is
+  const auto left = makeTerrainProblem(in);
+  EXPECT_FALSE(left.start_escape.has_value());
+  EXPECT_EQ(ompl_layer::positionOf(left.pdef->getStartState(0)), in.start);
+
+  in = inputsOn(test::wallTerrain());
+  const auto plain = makeTerrainProblem(in);  // a start that passes is kept
+  EXPECT_FALSE(plain.start_escape.has_value());
+  EXPECT_EQ(ompl_layer::positionOf(plain.pdef->getStartState(0)), in.start);
+  for (const double r : {-0.1, 1.5, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    in.start_escape = r;
+    expectError(in, {"start_escape must lie in [0, 1] m"});
+  }
+  EXPECT_EQ(TerrainProblemInputs{}.start_escape, ProblemConfig{}.start_escape);  // perrt's default
 }
 
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {

@@ -32,6 +32,9 @@ struct ProblemConfig {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double threshold = 0.3;         ///< Goal radius, m.
+  /// How far a start that fails the checks may be moved to one that passes, m, in [0, 1]
+  /// (TerrainProblemInputs::start_escape, the same default); 0: none.
+  double start_escape = 0.3;
   /// True: vertices read the terrain at their lattice node, as edge points do
   /// (TerrainProblemInputs::terrain_on_lattice); false: each is estimated where it is.
   bool terrain_lattice = false;

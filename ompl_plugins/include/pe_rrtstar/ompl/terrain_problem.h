@@ -14,6 +14,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace pe_rrtstar {
@@ -48,8 +49,22 @@ struct TerrainProblemInputs {
   /// do: no estimate of its own, but a coarser τ to optimise (docs/benchmarks.md measures
   /// both). PrevMapRRTstar's grid is built from `estimator` either way.
   bool terrain_on_lattice = false;
+  /// The robot stands at the start, so the ground under it is passable whatever the
+  /// checks say of it (its padded body over a bush's edge, its cell read as an obstacle).
+  /// A start that fails them is replaced by the nearest point within start_escape metres
+  /// that passes (TerrainProblem::start_escape); the move there is not checked. The
+  /// default, 0.3 m, keeps it under the default body's padded footprint (0.6 × 0.6 m);
+  /// ProblemConfig's default is equal (by test). 0: no escape; at most 1 m.
+  double start_escape = 0.3;
   /// Prefixes every error about the inputs (e.g. the configuration file naming them).
   std::string origin = "terrain problem";
+};
+
+/// A start moved off the ground the checks reject (TerrainProblemInputs::start_escape).
+struct StartEscape {
+  Eigen::Vector2d from;  ///< The input start, metres.
+  Eigen::Vector2d to;    ///< The start of the problem definition, at most start_escape away.
+  std::string reason;    ///< What `from` fails, e.g. "is on an obstacle".
 };
 
 /// A problem ready for a planner: allocate one with `planner_context`, then
@@ -62,16 +77,21 @@ struct TerrainProblem {
   /// terrain_on_lattice (the checker's and planner_context's too).
   std::shared_ptr<TraversabilityObjective> objective;
   PlannerContext planner_context;  ///< Estimator, obstacles and PrevMap's map/body/resolution.
+  /// Set when the input start failed the checks and pdef plans from a point near it; a
+  /// path for the robot is then the move from `from` to `to` and the planner's path.
+  std::optional<StartEscape> start_escape;
 };
 
 /// Builds the bounded planar space, installs terrain checking (installTerrainChecking),
 /// sets the space up, checks the endpoints (as the problem's estimator reads them) and
 /// builds the problem definition.
 /// \throws InputError (message starting with `origin`) for a null estimator, a box without
-///         area, a non-positive or non-finite threshold or motion resolution, a start or goal outside the box, or
-///         (with check_endpoint_terrain) one with no surface, on an obstacle or with τ >= 1
-///         (a planner would silently find nothing); installTerrainChecking's errors for
-///         invalid body options.
+///         area, a non-positive or non-finite threshold or motion resolution, a
+///         start_escape outside [0, 1] m, a start or goal outside the box, a goal with no
+///         surface, on an obstacle or with τ >= 1, or a start that fails its checks with
+///         no point within start_escape that passes (the last two with
+///         check_endpoint_terrain: a planner would silently find nothing);
+///         installTerrainChecking's errors for invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
 
 /// The body options of a [robot] section: its box and padding, with the estimator's h_crit
