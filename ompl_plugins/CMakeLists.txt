@@ -12,6 +12,7 @@ pe_rrtstar_set_warnings(pe_rrtstar_ompl)
 target_sources(pe_rrtstar_ompl PRIVATE
   src/planar_state_space.cpp
   src/obstacle_set.cpp
+  src/body_collision.cpp
   src/terrain_validity_checker.cpp
   src/terrain_motion_validator.cpp
   src/terrain_setup.cpp

@@ -2,12 +2,9 @@
 
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/ompl/body_collision.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/plane/orientation.h"
-
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/narrowphase/collision.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -211,8 +208,8 @@ bool TerrainValidityChecker::bodyCollides(const TerrainEstimate& e, const double
 
 bool TerrainValidityChecker::collidesWith(const TerrainEstimate& e, const std::vector<Eigen::Vector3d>& rigid,
                                           const double* yaws, std::size_t count) const {
-  if (rigid.empty()) return false;  // the common case: no FCL object is built
-  const fcl::Boxd box(body_.length, body_.width + 2.0 * body_.padding, body_.height);
+  if (rigid.empty()) return false;  // the common case: nothing to test
+  const Eigen::Vector3d half(0.5 * body_.length, 0.5 * body_.width + body_.padding, 0.5 * body_.height);
   const Eigen::Vector3d n = supportNormal(e);
   const Eigen::Vector3d ground(e.x, e.y, e.support.z);
   const Eigen::Vector3d centre = ground + n * (0.5 * body_.height);
@@ -220,24 +217,17 @@ bool TerrainValidityChecker::collidesWith(const TerrainEstimate& e, const std::v
   // a rock's flank lower than h_crit): a vertical capsule of the point's radius. On a
   // slope the box leans, and a sphere per point would let the box's low uphill edge slip
   // under a trunk's rigid part.
-  std::vector<std::pair<fcl::Capsuled, fcl::Transform3d>> columns;
+  std::vector<std::pair<Eigen::Vector3d, double>> columns;  // (point, vertical drop to the S-Plane > 0)
   columns.reserve(rigid.size());
   for (const auto& p : rigid) {
-    const double drop = n.dot(p - ground) / n.z();  // vertical distance down to the S-Plane: > 0
+    const double drop = n.dot(p - ground) / n.z();
     if (!(drop > 0.0) || !std::isfinite(drop)) continue;  // only a vertical plane (n.z = 0) gets here
-    fcl::Transform3d pose = fcl::Transform3d::Identity();
-    pose.translation() = p - Eigen::Vector3d(0.0, 0.0, 0.5 * drop);
-    columns.emplace_back(fcl::Capsuled(body_.point_radius, drop), pose);
+    columns.emplace_back(p, drop);
   }
-  const fcl::CollisionRequestd request;
   for (std::size_t i = 0; i < count; ++i) {
-    fcl::Transform3d box_pose = fcl::Transform3d::Identity();
-    box_pose.linear() = bodyRotation(e, yaws[i]);
-    box_pose.translation() = centre;
-    for (const auto& [capsule, pose] : columns) {
-      fcl::CollisionResultd result;
-      if (fcl::collide(&box, box_pose, &capsule, pose, request, result) > 0) return true;
-    }
+    const Eigen::Matrix3d rotation = bodyRotation(e, yaws[i]);
+    for (const auto& [top, drop] : columns)
+      if (boxMeetsColumn(half, rotation, centre, top, drop, body_.point_radius)) return true;
   }
   return false;
 }

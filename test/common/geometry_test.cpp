@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -53,6 +54,57 @@ TEST(Densified, NoPieceLongerThanTheStepAndTheVerticesKeptExactly) {
   EXPECT_EQ(d.back(), l.back());
   EXPECT_TRUE(densified({}, 0.1).empty());
   EXPECT_EQ(densified({l[3]}, 0.1), std::vector<Eigen::Vector2d>{l[3]});
+}
+
+TEST(SegmentMeetsBox, FacesCornersAndDegenerateSegments) {
+  const Eigen::Vector3d half(1.0, 0.5, 0.25);
+  EXPECT_TRUE(segmentMeetsBox({-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, half));   // through
+  EXPECT_TRUE(segmentMeetsBox({0.1, 0.1, 0.1}, {0.2, 0.1, 0.1}, half));    // inside
+  EXPECT_TRUE(segmentMeetsBox({1.0, 0.6, 0.0}, {1.0, -0.6, 0.0}, half));   // along a face: closed box
+  EXPECT_FALSE(segmentMeetsBox({1.01, 0.6, 0.0}, {1.01, -0.6, 0.0}, half));
+  EXPECT_FALSE(segmentMeetsBox({-2.0, 0.0, 0.0}, {-1.5, 0.0, 0.0}, half));  // stops short
+  EXPECT_TRUE(segmentMeetsBox({2.0, 1.0, 0.0}, {0.0, 0.0, 0.0}, half));    // ends inside
+  EXPECT_FALSE(segmentMeetsBox({1.6, 0.0, 0.0}, {0.0, 1.6, 0.0}, half));   // passes the corner (1, 0.5) by 0.1 in x
+  EXPECT_TRUE(segmentMeetsBox({1.5, 0.0, 0.0}, {0.0, 1.5, 0.0}, {1.0, 1.0, 0.25}));  // a wider box: through (0.75, 0.75)
+  EXPECT_TRUE(segmentMeetsBox({0.5, 0.0, 0.1}, {0.5, 0.0, 0.1}, half));    // a point inside
+  EXPECT_FALSE(segmentMeetsBox({0.5, 0.0, 0.3}, {0.5, 0.0, 0.3}, half));   // a point above
+  EXPECT_TRUE(segmentMeetsBox({0.5, 0.2, 1.0}, {0.5, 0.2, -1.0}, half));   // a vertical column through
+}
+
+// Against a dense walk of random segments: a sample inside the box means the segment meets
+// it; a segment said to meet it has a sample within 1e-3 of it (samples 4e-4 apart at most).
+TEST(SegmentMeetsBox, AgreesWithADenseWalk) {
+  const Eigen::Vector3d half(0.3, 0.3, 0.2);
+  std::uint64_t state = 12345;
+  const auto uniform = [&state](double lo, double hi) {  // a small LCG: enough for test data
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  const auto inside = [&](const Eigen::Vector3d& p, double margin) {
+    return (p.cwiseAbs().array() <= (half.array() + margin)).all();
+  };
+  int met = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d a(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    const Eigen::Vector3d b(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    constexpr int kSamples = 10000;
+    bool strictly = false, nearly = false;
+    for (int i = 0; i <= kSamples; ++i) {
+      const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / kSamples);
+      strictly = strictly || inside(p, 0.0);
+      nearly = nearly || inside(p, 1e-3);
+    }
+    const bool meets = segmentMeetsBox(a, b, half);
+    met += meets;
+    if (strictly) {
+      EXPECT_TRUE(meets) << a.transpose() << " – " << b.transpose();
+    }
+    if (meets) {
+      EXPECT_TRUE(nearly) << a.transpose() << " – " << b.transpose();
+    }
+  }
+  EXPECT_GT(met, 100);  // both outcomes exercised
+  EXPECT_LT(met, 1900);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 pe_rrtstar_add_test(test_ompl_layer planar_state_space_test.cpp planar_nearest_neighbors_test.cpp LIBS pe_rrtstar::ompl)
-pe_rrtstar_add_test(test_ompl_checker checker_test.cpp LIBS pe_rrtstar::ompl)
+pe_rrtstar_add_test(test_ompl_checker checker_test.cpp body_collision_test.cpp LIBS pe_rrtstar::ompl fcl)
 pe_rrtstar_add_test(test_ompl_objective objective_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_terrain_problem terrain_problem_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_perrtstar perrtstar_test.cpp LIBS pe_rrtstar::ompl)

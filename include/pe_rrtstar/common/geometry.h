@@ -1,13 +1,14 @@
 #pragma once
 /// \file
-/// Small 2D geometry shared by the scene's clearances, the planner's pruning and the path
-/// metrics.
+/// Small geometry shared by the scene's clearances, the planner's pruning, the path metrics
+/// and the body check.
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -50,6 +51,26 @@ inline std::vector<Eigen::Vector2d> densified(const std::vector<Eigen::Vector2d>
   }
   if (!polyline.empty()) out.push_back(polyline.back());
   return out;
+}
+
+/// Whether the segment a–b meets the closed axis-aligned box [−half, half] (Liang–Barsky
+/// clipping against the three slabs; a degenerate segment is its point), in the units of
+/// the inputs. \pre half >= 0 componentwise.
+inline bool segmentMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& half) {
+  double enter = 0.0, leave = 1.0;
+  const Eigen::Vector3d d = b - a;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (d[axis] == 0.0) {
+      if (std::abs(a[axis]) > half[axis]) return false;
+      continue;
+    }
+    double t0 = (-half[axis] - a[axis]) / d[axis], t1 = (half[axis] - a[axis]) / d[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
 }
 
 }  // namespace pe_rrtstar
