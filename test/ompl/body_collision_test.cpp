@@ -31,25 +31,26 @@ fcl::Transform3d poseOf(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& 
   return pose;
 }
 
-// FCL alone: the box against the capsule, and their distance (0 when they meet).
-bool fclCollides(const Case& c) {
-  const fcl::Boxd box(2.0 * c.half);
-  const fcl::Capsuled capsule(c.radius, c.drop);
-  const fcl::Transform3d capsule_pose =
-      poseOf(Eigen::Matrix3d::Identity(), c.top - Eigen::Vector3d(0.0, 0.0, 0.5 * c.drop));
-  fcl::CollisionResultd result;
-  return fcl::collide(&box, poseOf(c.rotation, c.centre), &capsule, capsule_pose, fcl::CollisionRequestd(), result) >
-         0;
-}
-double fclDistance(const Case& c) {
-  const fcl::Boxd box(2.0 * c.half);
-  const fcl::Capsuled capsule(c.radius, c.drop);
-  const fcl::Transform3d capsule_pose =
-      poseOf(Eigen::Matrix3d::Identity(), c.top - Eigen::Vector3d(0.0, 0.0, 0.5 * c.drop));
-  fcl::DistanceResultd result;
-  fcl::distance(&box, poseOf(c.rotation, c.centre), &capsule, capsule_pose, fcl::DistanceRequestd(), result);
-  return result.min_distance;
-}
+// FCL alone: the box and the capsule as FCL objects, posed.
+struct FclPair {
+  fcl::Boxd box;
+  fcl::Capsuled capsule;
+  fcl::Transform3d box_pose, capsule_pose;
+  explicit FclPair(const Case& c)
+      : box(2.0 * c.half),
+        capsule(c.radius, c.drop),
+        box_pose(poseOf(c.rotation, c.centre)),
+        capsule_pose(poseOf(Eigen::Matrix3d::Identity(), c.top - Eigen::Vector3d(0.0, 0.0, 0.5 * c.drop))) {}
+  bool collides() const {
+    fcl::CollisionResultd result;
+    return fcl::collide(&box, box_pose, &capsule, capsule_pose, fcl::CollisionRequestd(), result) > 0;
+  }
+  double distance() const {  // 0 when they meet
+    fcl::DistanceResultd result;
+    fcl::distance(&box, box_pose, &capsule, capsule_pose, fcl::DistanceRequestd(), result);
+    return result.min_distance;
+  }
+};
 
 // A robot-sized box leaning up to 30° at any yaw, and columns whose points lie within
 // 0.1 m of its surface, above and beside it (the exact tests' rejects, accepts and the
@@ -75,12 +76,13 @@ TEST(BoxMeetsColumn, AgreesWithFclAlone) {
     c.drop = rng.uniformReal(0.0, 0.6);
     c.radius = rng.uniformBool() ? 0.01 : rng.uniformReal(0.0, 0.05);
     const bool ours = boxMeetsColumn(c.half, c.rotation, c.centre, c.top, c.drop, c.radius);
-    const bool theirs = fclCollides(c);
+    const FclPair fcl_pair(c);
+    const bool theirs = fcl_pair.collides();
     met += ours;
     apart += !ours;
     if (ours != theirs) {
       ++differ;
-      EXPECT_NEAR(fclDistance(c), 0.0, 1e-6) << "case " << k;  // at contact: within FCL's tolerance
+      EXPECT_NEAR(fcl_pair.distance(), 0.0, 1e-6) << "case " << k;  // at contact: within FCL's tolerance
     }
   }
   EXPECT_GT(met, 2000);
