@@ -28,8 +28,7 @@ struct Fixture {
   std::vector<Eigen::Vector2d> queries;
 
   Fixture() {
-    EstimatorParameters p;
-    p.base_height = scene.spec.drive.base_height;
+    const EstimatorParameters p = sceneEstimatorParameters(scene);  // as scene.cfg sets them
     estimator = std::make_unique<SPlaneEstimator>(map, scene.trajectory, p);
     EstimatorParameters surface_only = p;
     surface_only.mode = EstimatorMode::kPf;

@@ -155,7 +155,7 @@ SceneInputs loadScene(const Options& o) {
   so.size_x = so.size_y = o.size;
   SceneInputs in{pe_rrtstar::generateScene(pe_rrtstar::presetSpec(o.preset), o.scene_seed, so), nullptr, {}};
   in.map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(in.scene.points));
-  in.params.base_height = in.scene.spec.drive.base_height;  // what the scene's scene.cfg sets
+  in.params = pe_rrtstar::sceneEstimatorParameters(in.scene);  // what the scene's scene.cfg sets
   return in;
 }
 

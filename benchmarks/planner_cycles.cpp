@@ -103,8 +103,7 @@ long heapInUseKiB() {
 
 pl::TerrainProblem buildProblem(const pe_rrtstar::Scene& scene, const Options& o) {
   auto map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(scene.points));
-  pe_rrtstar::EstimatorParameters params;
-  params.base_height = scene.spec.drive.base_height;  // what the scene's scene.cfg sets
+  pe_rrtstar::EstimatorParameters params = pe_rrtstar::sceneEstimatorParameters(scene);  // as scene.cfg sets them
   params.cache_capacity = o.cache_capacity;
   pl::TerrainProblemInputs in = pl::sceneProblemInputs(
       scene, std::make_shared<const pe_rrtstar::SPlaneEstimator>(map, scene.trajectory, params), map, params);

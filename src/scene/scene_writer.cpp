@@ -145,11 +145,10 @@ std::string sceneConfig(const Scene& scene, const SceneWriteOptions& options) {
   kv("bounds.high.x", formatShortest(high.x()));
   kv("bounds.high.y", formatShortest(high.y()));
   c += "\n[estimator]\n";
-  kv("base_height", formatShortest(scene.spec.drive.base_height));
-  // The map's point spacing, and the Surf-Plane's inlier band of one map cell (not below the
-  // default 2 cm, the LiDAR's range noise), as docs/parameters.md prescribes.
-  kv("map_resolution", formatShortest(scene.options.resolution));
-  kv("inlier_threshold", formatShortest(std::max(0.02, scene.options.resolution)));
+  const EstimatorParameters estimator = sceneEstimatorParameters(scene);
+  kv("base_height", formatShortest(estimator.base_height));
+  kv("map_resolution", formatShortest(estimator.map_resolution));
+  kv("inlier_threshold", formatShortest(estimator.surf.inlier_threshold));
   c += "\n[scene]\n";
   kv("preset", scene.spec.name);
   kv("seed", std::to_string(scene.seed));
@@ -170,6 +169,14 @@ std::string sceneConfig(const Scene& scene, const SceneWriteOptions& options) {
 }
 
 }  // namespace
+
+EstimatorParameters sceneEstimatorParameters(const Scene& scene) {
+  EstimatorParameters p;
+  p.base_height = scene.spec.drive.base_height;
+  p.map_resolution = scene.options.resolution;
+  p.surf.inlier_threshold = std::max(SurfPlaneOptions{}.inlier_threshold, scene.options.resolution);
+  return p;
+}
 
 void writeScene(const Scene& scene, const std::string& dir_name, const SceneWriteOptions& options) {
   if (!(options.truth_resolution > 0.0))

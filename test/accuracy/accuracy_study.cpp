@@ -52,9 +52,11 @@ bool clearDisc(const SceneTerrain& t, const Eigen::Vector2d& p, double r) {
 }
 
 EstimatorParameters forMode(EstimatorParameters p, EstimatorMode mode, const Scene& scene) {
+  const EstimatorParameters from_scene = sceneEstimatorParameters(scene);  // as scene.cfg sets them
   p.mode = mode;
-  p.base_height = scene.spec.drive.base_height;
-  p.map_resolution = scene.options.resolution;
+  p.base_height = from_scene.base_height;
+  p.map_resolution = from_scene.map_resolution;
+  p.surf.inlier_threshold = from_scene.surf.inlier_threshold;
   return p;
 }
 

@@ -80,10 +80,8 @@ const TestScene& sceneOf(const std::string& preset, std::uint64_t seed) {
 }
 
 pe_rrtstar::EstimatorParameters parametersOf(const TestScene& s, pe_rrtstar::EstimatorMode mode) {
-  pe_rrtstar::EstimatorParameters p;
+  pe_rrtstar::EstimatorParameters p = pe_rrtstar::sceneEstimatorParameters(s.scene);  // as scene.cfg sets them
   p.mode = mode;
-  p.base_height = s.scene.spec.drive.base_height;  // as the scene's scene.cfg sets it
-  p.map_resolution = kResolution;
   return p;
 }
 
@@ -249,10 +247,12 @@ TEST_F(ScenePlanning, PeRrtStarSolvesSafelyInPark) { expectSafePeRuns("park", {1
 
 // The paper's hillside claims, over seeds. Pro-RRT* (no map: it sees no tree) collides with
 // a tree in some runs: asserted. PE-RRT* shorter and cheaper than PF-RRT* (which detours
-// around grass it takes for ground): does not hold on these scenes at 1 s (see
-// docs/table1.md, "Why PF-RRT* does not detour here"), so the numbers are printed, not
-// asserted, with whether PF-RRT*'s path would pass PE-RRT*'s own checks (where it does
-// not, PE-RRT*'s longer path is no search failure).
+// around grass it takes for ground): since the eighteenth session these three scenes are
+// estimated with their scene.cfg's inlier band (4 cm) and it holds on each, by about 1% in
+// length; on Table 1's scenes it does not (docs/table1.md, "Why PF-RRT* does not detour
+// here"). A 1% margin is no ordering to assert, so the numbers are printed, with whether
+// PF-RRT*'s path would pass PE-RRT*'s own checks (where it does not, PE-RRT*'s longer path
+// is no search failure).
 TEST_F(ScenePlanning, HillsideBaselinesAgainstPeRrtStar) {
   const std::vector<std::uint64_t> seeds = {1, 2, 3};
   double pe_length = 0, pf_length = 0, pe_cost = 0, pf_cost = 0;

@@ -2,6 +2,7 @@
 /// \file
 /// Synthetic vegetated-terrain scenes with ground truth: generation and writing.
 
+#include "pe_rrtstar/estimation/estimator_parameters.h"
 #include "pe_rrtstar/scene/preset.h"
 #include "pe_rrtstar/scene/terrain.h"
 #include "pe_rrtstar/trajectory/trajectory.h"
@@ -79,6 +80,13 @@ struct Scene {
 /// \throws InputError on an invalid option (resolution ≤ 0, size < 8 m) or if no drive
 ///         or goal can be placed (a preset too cluttered for its size).
 Scene generateScene(const PresetSpec& spec, std::uint64_t seed, const SceneOptions& options = {});
+
+/// The estimator parameters a scene's scene.cfg sets, the rest at their defaults: the
+/// drive's base height, the map's point spacing as map_resolution, and a Surf-Plane inlier
+/// band of one map cell (not below the default 2 cm, the LiDAR's range noise), as
+/// docs/parameters.md prescribes. Programs that plan on a generated scene without reading
+/// its scene.cfg (benchmarks, tests) start from these, so that they plan as `perrt plan`.
+EstimatorParameters sceneEstimatorParameters(const Scene& scene);
 
 /// How a scene is written.
 struct SceneWriteOptions {
