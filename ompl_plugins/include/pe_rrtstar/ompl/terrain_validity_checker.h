@@ -67,8 +67,9 @@ struct RobotBodyOptions {
 /// Rigid points are map points within the box's circumscribed footprint circle (widened by
 /// the lean of its top on a slope) that stand more than h_crit above the S-Plane; each
 /// stands for the structure under it down to the S-Plane (a trunk's base, a rock's flank):
-/// only when some exist (rare) are FCL objects built and the box tested against a vertical
-/// capsule of `point_radius` from each point down to the plane. isValid(state) is
+/// only when some exist (rare) is the box tested against a vertical capsule of
+/// `point_radius` from each point down to the plane (boxMeetsColumn: FCL where the segment
+/// alone does not decide). isValid(state) is
 /// yaw-independent and conservative: it requires every one of `yaw_samples` headings to be
 /// collision-free (the robot may turn in place there);
 /// isValid(state, yaw) tests one heading (used along motions).
