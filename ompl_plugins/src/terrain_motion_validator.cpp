@@ -103,7 +103,7 @@ class TerrainMotionValidator::SegmentChecks {
   // both cells having passed firstFailure(). The nodes are one lattice side apart (the walk
   // steps to a side neighbour). The rise between two planes is what a step or a rock's
   // flank shows in the estimates: each plane fits its own side of it, level enough.
-  bool riseClimbable(std::size_t c) const { return std::abs(heights_[c] - heights_[c - 1]) <= v_.max_rise_; }
+  bool riseClimbable(std::size_t c) const { return v_.withinRise(heights_[c], heights_[c - 1]); }
   // Whether every side neighbour of cell c (its four lattice neighbours but the walk's
   // previous and next cells) with a surface lies within the climbable rise of c's S-Plane:
   // the body's width covers those cells too (RobotBodyOptions::rise_across).
@@ -115,7 +115,7 @@ class TerrainMotionValidator::SegmentChecks {
       if ((c > 0 && n == cells_[c - 1].index) || (c + 1 < cells_.size() && n == cells_[c + 1].index)) continue;
       const Eigen::Vector2d node = v_.nodeAt(n);
       const TerrainEstimate e = v_.checker_->estimator()->estimate(node.x(), node.y());
-      if (e.has_surface && !(std::abs(e.support.z - heights_[c]) <= v_.max_rise_)) return false;
+      if (e.has_surface && !v_.withinRise(e.support.z, heights_[c])) return false;
     }
     return true;
   }
@@ -175,7 +175,8 @@ std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCr
     throw InputError("terrain motion validator: the segment (" + std::to_string(a.x()) + ", " + std::to_string(a.y()) +
                      ") to (" + std::to_string(b.x()) + ", " + std::to_string(b.y()) +
                      ") is not finite or crosses too many lattice cells");
-  std::int64_t cell[2] = {static_cast<std::int64_t>(std::floor(ua.x())), static_cast<std::int64_t>(std::floor(ua.y()))};
+  std::array<std::int64_t, 2> cell = {static_cast<std::int64_t>(std::floor(ua.x())),
+                                      static_cast<std::int64_t>(std::floor(ua.y()))};
   const std::int64_t last[2] = {static_cast<std::int64_t>(std::floor(ub.x())),
                                 static_cast<std::int64_t>(std::floor(ub.y()))};
   const Eigen::Vector2d du = ub - ua;
@@ -187,17 +188,16 @@ std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCr
     next[axis] = du[axis] != 0.0 ? (boundary - ua[axis]) / du[axis] : std::numeric_limits<double>::infinity();
     delta[axis] = du[axis] != 0.0 ? std::abs(1.0 / du[axis]) : std::numeric_limits<double>::infinity();
   }
-
   const std::int64_t crossings = std::abs(last[0] - cell[0]) + std::abs(last[1] - cell[1]);
   std::vector<LatticeCell> cells;
   cells.reserve(static_cast<std::size_t>(crossings) + 1);
-  cells.push_back({nodeAt({cell[0], cell[1]}), 0.0, {cell[0], cell[1]}});
+  cells.push_back({nodeAt(cell), 0.0, cell});
   for (std::int64_t n = 0; n < crossings; ++n) {
     const int axis = cell[0] == last[0] ? 1 : cell[1] == last[1] ? 0 : (next[0] <= next[1] ? 0 : 1);
     const double entry = std::clamp(next[axis], cells.back().entry, 1.0);
     cell[axis] += step[axis];
     next[axis] += delta[axis];
-    cells.push_back({nodeAt({cell[0], cell[1]}), entry, {cell[0], cell[1]}});
+    cells.push_back({nodeAt(cell), entry, cell});
   }
   return cells;
 }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -75,6 +76,8 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   Eigen::Vector2d nodeAt(const std::array<std::int64_t, 2>& index) const {
     return {static_cast<double>(index[0]) * side_, static_cast<double>(index[1]) * side_};
   }
+  /// Whether two neighbouring nodes' S-Plane heights (metres) differ by at most max_rise_.
+  bool withinRise(double z, double neighbour_z) const { return std::abs(z - neighbour_z) <= max_rise_; }
   /// The time of the last quick-check point before the first failing check, in order; 1
   /// when every check passes.
   double lastValidTime(const SegmentChecks& checks) const;
