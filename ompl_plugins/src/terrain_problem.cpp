@@ -75,9 +75,11 @@ std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& est
 }
 
 // What keeps every planner from leaving `p` ("" if nothing): its terrain, the state check
-// (with no obstacle found yet, that is the body) and the motion check of the state's own
-// lattice cell, which every motion out of it crosses first (a zero-length motion checks
-// just that cell: its node's terrain and the rises beside it).
+// and the motion check of the state's own lattice cell, which every motion out of it
+// crosses first (a zero-length motion checks just that cell: its node's terrain and the
+// rises beside it). The state check also rejects a point outside the bounds; for the input
+// start plannedStart() has ruled that out, so there, with no obstacle found yet, it fails
+// only on the body.
 std::string startProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
                          const TerrainEstimator& estimator) {
   const std::string terrain = terrainProblem(p, estimator);
@@ -85,7 +87,6 @@ std::string startProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInform
   ompl::base::ScopedState<> s(si.getStateSpace());
   s[0] = p.x();
   s[1] = p.y();
-  if (!si.satisfiesBounds(s.get())) return "lies outside the planning bounds";
   if (!si.isValid(s.get())) return "fails the state check (the robot body meets a rigid map point at some heading)";
   if (!si.checkMotion(s.get(), s.get())) return "fails the motion check of its own terrain lattice cell";
   return "";
