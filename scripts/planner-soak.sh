@@ -72,8 +72,10 @@ if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
 # After a start escape (report.json's start_escape) the move from the start is not checked:
 # the planner's path begins at the second waypoint.
-if r.get("start_escape"): pts = pts[1:]
-if any(w["tau"] >= 1 for w in r["path"][len(r["path"]) - len(pts):]): print("waypoint-tau>=1"); sys.exit()
+escaped = bool(r.get("start_escape"))
+planned = r["path"][1:] if escaped else r["path"]
+pts = [(w["x"], w["y"]) for w in planned]
+if any(w["tau"] >= 1 for w in planned): print("waypoint-tau>=1"); sys.exit()
 side = step * math.sqrt(2.0)
 def cells(a, b):  # TerrainMotionValidator::cellsCrossed, step for step in the same doubles
     ua = (a[0] / side + 0.5, a[1] / side + 0.5); ub = (b[0] / side + 0.5, b[1] / side + 0.5)
@@ -102,18 +104,16 @@ def dense(a, b):  # every 5 cm, the end included
     return [(a[0] + (b[0] - a[0]) * (k / n), a[1] + (b[1] - a[1]) * (k / n)) for k in range(1, n + 1)]
 write("q_check.csv", lambda a, b: cells(a, b) + [b])
 write("q_dense.csv", dense)
-print("check")
+print("check-escaped" if escaped else "check")
 PY
 )
   case "$verdict" in
     not-exact) echo "NOT EXACT: $p seed $seed"; failed=$((failed + 1)); continue ;;
     check) ;;
+    check-escaped) echo "START ESCAPE: $p seed $seed"; escapes=$((escapes + 1)) ;;
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;
   esac
   exact=$((exact + 1))
-  if python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1])).get("start_escape") else 1)' "$out/report.json"; then
-    echo "START ESCAPE: $p seed $seed"; escapes=$((escapes + 1))
-  fi
   problem=""
   for q in check dense; do
     "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
