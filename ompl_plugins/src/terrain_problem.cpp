@@ -191,6 +191,8 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
   body.height = robot.height;
   body.padding = robot.padding;
   body.rise_across = robot.rise_across;
+  body.flank_reach = robot.flank_reach;
+  body.flank_height = robot.flank_height;
   body.h_crit = parameters.traversability.h_crit;
   body.s_crit = parameters.traversability.s_crit;
   return body;

@@ -2,6 +2,7 @@
 
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/map/grid_index_2d.h"
 #include "pe_rrtstar/ompl/body_collision.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -50,6 +51,11 @@ void RobotBodyOptions::validate() const {
   requirePositive("point_radius", point_radius);
   if (!(padding >= 0.0) || !std::isfinite(padding))
     throw InputError("robot body: padding must be finite and >= 0 (got " + std::to_string(padding) + ")");
+  if (!(flank_reach >= 0.0) || !std::isfinite(flank_reach))
+    throw InputError("robot body: flank_reach must be finite and >= 0 m (got " + std::to_string(flank_reach) + ")");
+  if (!(flank_height >= 0.0 && flank_height < h_crit))
+    throw InputError("robot body: flank_height must lie in [0, h_crit) m (got " + std::to_string(flank_height) +
+                     ", h_crit " + std::to_string(h_crit) + ")");
   if (yaw_samples == 0) throw InputError("robot body: yaw_samples must be >= 1 (got 0)");
 }
 
@@ -68,6 +74,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(kPi * i / body_.yaw_samples);
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
+  if (body_.flank_reach > 0.0 && checksBody()) solid_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->size());
 }
 
 bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
@@ -124,10 +131,21 @@ double TerrainValidityChecker::footprintRadius(const Eigen::Vector3d& n) const {
          body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
 }
 
+namespace {
+// A rigid point is solid (a rock's cap) when no return within kSolidRadius of it lies more
+// than kSolidDrop below it, metres: vegetation scatters its returns in depth, and a
+// trunk's own returns run down beside its surface (its columns need no flank).
+constexpr double kSolidRadius = 0.1, kSolidDrop = 0.1;
+}  // namespace
+
 // Filters the map's points in place (no copy of the candidates) and, in each grid cell,
-// touches only the points that may stand h_crit above the S-Plane (bounded over the cell's
-// box): the planner pays this query at every lattice node and vertex it checks, and in
-// grass a cell's few tallest returns are all that can be rigid.
+// touches only the points that may stand between h_crit and the body's top above the
+// S-Plane (bounded over the cell's box): the planner pays this query at every lattice node
+// and vertex it checks, and in grass a cell's few tallest returns are all that can be
+// rigid. With flanks, the rigid points within radius + flank_reach are found first (a
+// solid one outside the disc may have its rim inside), and only if some are solid are the
+// disc's lower points scanned.
+
 template <class F>
 void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const {
   const Eigen::Vector3d n = supportNormal(e);
@@ -135,24 +153,79 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
   const double top = body_.height + body_.point_radius;
-  const double skip_below = body_.h_crit - 1e-6;  // margin for the frame change's rounding
-  // A point of the cell at height z is n.z (z − c.z) + n.xy·(xy − c.xy) above the plane,
-  // along its normal; over the cell's box that is at most n.z (z − c.z) + the larger
-  // corner's term, which is below skip_below unless z reaches this floor (n.z > 0).
-  const double inverse_nz = n.z() > 0.0 ? 1.0 / n.z() : 0.0;
-  const auto floor_of_cell = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-    if (!(inverse_nz > 0.0)) return -std::numeric_limits<double>::infinity();  // keep every point
-    const double lean = std::max(n.x() * (lo.x() - local_centre.x()), n.x() * (hi.x() - local_centre.x())) +
-                        std::max(n.y() * (lo.y() - local_centre.y()), n.y() * (hi.y() - local_centre.y()));
-    return local_centre.z() + (skip_below - lean) * inverse_nz;
+  // Only the points that may stand between `lowest` and the body's top above the S-Plane
+  // (margins for the frame change's rounding).
+  const auto scan = [&](double r, double lowest, auto&& g) {
+    // The same local-frame query as PointCloudMap::cylinderQuery.
+    map_->local().forEachInRadiusNearPlane(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
+                                           static_cast<float>(r), local_centre, n, lowest - 1e-6, top + 1e-6,
+                                           [&](const Eigen::Vector3f& local) {
+                                             const Eigen::Vector3d p = map_->toInput(local);
+                                             g(local, p, n.dot(p - centre));  // height above the S-Plane
+                                           });
   };
-  // The same local-frame query as PointCloudMap::cylinderQuery.
-  map_->local().forEachInRadiusAbove(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
-                                     static_cast<float>(radius), floor_of_cell, [&](const Eigen::Vector3f& local) {
-                                       const Eigen::Vector3d p = map_->toInput(local);
-                                       const double h = n.dot(p - centre);  // height above the S-Plane
-                                       if (h > body_.h_crit && h < top) f(local, p);
-                                     });
+  const double reach = body_.flank_reach;
+  if (!(reach > 0.0)) {
+    scan(radius, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+      if (h > body_.h_crit && h < top) f(local, p);
+    });
+    return;
+  }
+  // Rigid points whose flank may reach into the disc: within radius + reach.
+  const float qx = static_cast<float>(e.x - origin.x()), qy = static_cast<float>(e.y - origin.y());
+  const float r2 = static_cast<float>(radius) * static_cast<float>(radius);
+  const auto inside = [&](const Eigen::Vector3f& local) {
+    const float dx = local.x() - qx, dy = local.y() - qy;
+    return dx * dx + dy * dy <= r2;
+  };
+  std::vector<const Eigen::Vector3f*> tops;  // into the map's points
+  scan(radius + reach, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+    if (!(h > body_.h_crit && h < top)) return;
+    tops.push_back(&local);
+    if (inside(local)) f(local, p);
+  });
+  if (tops.empty()) return;
+  // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
+  // this ends the query.
+  const Eigen::Vector3f* const first = map_->local().points().data();
+  tops.erase(std::remove_if(tops.begin(), tops.end(),
+                            [&](const Eigen::Vector3f* t) { return !solidPoint(static_cast<std::size_t>(t - first)); }),
+             tops.end());
+  if (tops.empty()) return;
+  std::sort(tops.begin(), tops.end(), [](const Eigen::Vector3f* a, const Eigen::Vector3f* b) { return a->x() < b->x(); });
+  const float reach_f = static_cast<float>(reach), reach2 = reach_f * reach_f;
+  const auto nearTop = [&](const Eigen::Vector3f& local) {
+    auto it = std::lower_bound(tops.begin(), tops.end(), local.x() - reach_f,
+                               [](const Eigen::Vector3f* t, float x) { return t->x() < x; });
+    for (; it != tops.end() && (*it)->x() <= local.x() + reach_f; ++it) {
+      const float dx = (*it)->x() - local.x(), dy = (*it)->y() - local.y();
+      if (dx * dx + dy * dy <= reach2) return true;
+    }
+    return false;
+  };
+  scan(radius, body_.flank_height, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+    if (h > body_.flank_height && h <= body_.h_crit && inside(local) && nearTop(local)) f(local, p);
+  });
+}
+
+// Each cell's points are stored highest first: walking a span backwards meets the deepest
+// returns first, which in vegetation ends the walk early.
+bool TerrainValidityChecker::solidPoint(std::size_t i) const {
+  std::atomic<std::uint8_t>& known = solid_[i];
+  if (const std::uint8_t v = known.load(std::memory_order_relaxed); v != 0) return v == 1;
+  const Eigen::Vector3f& t = map_->local().points()[i];
+  const float rho = static_cast<float>(kSolidRadius), rho2 = rho * rho;
+  const float below = t.z() - static_cast<float>(kSolidDrop);
+  bool deeper = false;
+  map_->local().forEachRowSpan(t.x(), t.y(), rho, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
+    for (const Eigen::Vector3f* q = end; q != begin && !deeper;) {
+      --q;
+      const float dx = q->x() - t.x(), dy = q->y() - t.y();
+      deeper = q->z() < below && dx * dx + dy * dy <= rho2;
+    }
+  });
+  known.store(deeper ? 2 : 1, std::memory_order_relaxed);  // the same from any thread
+  return !deeper;
 }
 
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {

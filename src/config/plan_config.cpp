@@ -120,7 +120,9 @@ void readRobot(PlanConfig& c) {
     else if (e->key == "height") c.robot.height = positive(*e);
     else if (e->key == "padding") c.robot.padding = nonNegative(*e);
     else if (e->key == "rise_across") c.robot.rise_across = boolean(*e);
-    else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding, rise_across)");
+    else if (e->key == "flank_reach") c.robot.flank_reach = nonNegative(*e);
+    else if (e->key == "flank_height") c.robot.flank_height = nonNegative(*e);
+    else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding, rise_across, flank_reach, flank_height)");
   }
 }
 

@@ -147,6 +147,8 @@ TEST_F(BadInput, NonPositiveRadiiAndSizes) {
   expectFailure("--set robot.length=0", {"robot.length", "must be > 0"});
   expectFailure("--set robot.width=-1", {"robot.width", "must be > 0"});
   expectFailure("--set robot.padding=-0.1", {"robot.padding", "must be >= 0"});
+  expectFailure("--set robot.flank_reach=-0.2", {"robot.flank_reach", "must be >= 0"});
+  expectFailure("--set robot.flank_height=0.3", {"flank_height must lie in [0, h_crit)", "got 0.3"});
 }
 
 TEST_F(BadInput, AlphasNotSummingToOne) {

@@ -71,6 +71,13 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   EXPECT_TRUE(PlanConfig::read(path, {}).robot.rise_across);
   EXPECT_FALSE(PlanConfig::read(path, {"robot.rise_across=false"}).robot.rise_across);
   EXPECT_NE(errorOf(path, {"robot.rise_across=2"}).find("rise_across"), std::string::npos);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).robot.flank_reach, 0.2);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.flank_reach=0"}).robot.flank_reach, 0.0);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.flank_height=0.08"}).robot.flank_height, 0.08);
+  for (const char* kv : {"robot.flank_reach=-0.1", "robot.flank_reach=nan", "robot.flank_height=-1"}) {
+    const std::string e = errorOf(path, {kv});
+    EXPECT_NE(e.find(std::string(kv).substr(6, 11)), std::string::npos) << kv << ": " << e;
+  }
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).problem.start_escape, 0.3);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=0"}).problem.start_escape, 0.0);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=1"}).problem.start_escape, 1.0);

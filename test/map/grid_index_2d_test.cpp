@@ -109,6 +109,25 @@ TEST(GridIndex2D, QueryAboveACellFloorIsConservative) {
   }
 }
 
+// 12 columns (trunks) 0.1 m across on the slope z = slope·x of a 10 m × 5 m field,
+// `per_column` points each, up to `height` above the ground.
+void addColumns(std::vector<Eigen::Vector3f>& pts, SplitMix64& rng, double slope, int per_column, double height) {
+  for (int t = 0; t < 12; ++t) {
+    const double cx = rng.uniform() * 10.0, cy = rng.uniform() * 5.0;
+    for (int k = 0; k < per_column; ++k) {
+      const double px = cx + 0.1 * (rng.uniform() - 0.5), py = cy + 0.1 * (rng.uniform() - 0.5);
+      pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(slope * px + height * rng.uniform()));
+    }
+  }
+}
+
+// A query disc over that field and 0.5 m beyond it, 0.2–1.7 m in radius.
+std::tuple<float, float, float> fieldDisc(SplitMix64& rng) {
+  const float x = static_cast<float>(rng.uniform() * 11.0 - 0.5), y = static_cast<float>(rng.uniform() * 6.0 - 0.5);
+  const float r = static_cast<float>(0.2 + rng.uniform() * 1.5);
+  return {x, y, r};
+}
+
 // A sloped ground of grass below a height, a few blades above it, and a few tall columns
 // (trunks) standing on it: a floor h above the slope passes over the grass, yet the points
 // above it are brute force's, in forEachInRadius's order.
@@ -123,13 +142,7 @@ TEST(GridIndex2D, QueryAboveASlopeFindsTheColumnsInTheIndexOrder) {
     const double top = i % 100 == 0 ? h + 0.05 * rng.uniform() : grass * rng.uniform();
     pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(ground(px) + top));
   }
-  for (int t = 0; t < 12; ++t) {  // columns 0.1 m across, up to 1.5 m tall
-    const double cx = rng.uniform() * 10.0, cy = rng.uniform() * 5.0;
-    for (int k = 0; k < 60; ++k) {
-      const double px = cx + 0.1 * (rng.uniform() - 0.5), py = cy + 0.1 * (rng.uniform() - 0.5);
-      pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(ground(px) + 1.5 * rng.uniform()));
-    }
-  }
+  addColumns(pts, rng, slope, 60, 1.5);
   // Floor over a box: the slope's lowest height in it plus h (the box's x ends clamped).
   const auto floor = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d&) { return ground(std::max(lo.x(), -1e6)) + h; };
   const auto above = [&](const Eigen::Vector3f& p) { return p.z() > ground(p.x()) + h; };
@@ -137,8 +150,8 @@ TEST(GridIndex2D, QueryAboveASlopeFindsTheColumnsInTheIndexOrder) {
     const GridIndex2D index(pts, cell);
     std::size_t found = 0, touched = 0, in_discs = 0;
     for (int q = 0; q < 300; ++q) {
-      const float x = static_cast<float>(rng.uniform() * 11.0 - 0.5), y = static_cast<float>(rng.uniform() * 6.0 - 0.5);
-      const float r = static_cast<float>(0.2 + rng.uniform() * 1.5);
+      float x, y, r;  // not a structured binding: the lambdas below capture them
+      std::tie(x, y, r) = fieldDisc(rng);
       std::vector<Eigen::Vector3f> want, got;
       index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
         ++in_discs;
@@ -157,6 +170,55 @@ TEST(GridIndex2D, QueryAboveASlopeFindsTheColumnsInTheIndexOrder) {
     EXPECT_GT(found, 0u) << "cell " << cell;
     EXPECT_LT(touched * 10, in_discs) << "cell " << cell << ": the grass is passed over";
   }
+}
+
+// forEachInRadiusNearPlane: on a sloped field of grass with columns standing on it, the
+// points whose height above a tilted plane lies in a band (through the query's centre, as
+// the body check's S-Plane) are brute force's, in forEachInRadius's order, while the grass
+// below the band and the columns' tops above it are passed over; a plane with n.z <= 0
+// keeps the whole disc.
+TEST(GridIndex2D, QueryNearAPlaneFindsTheBandInTheIndexOrder) {
+  SplitMix64 rng(23);
+  std::vector<Eigen::Vector3f> pts;
+  const double slope = 0.25;
+  for (int i = 0; i < 40000; ++i) {
+    const double px = rng.uniform() * 10.0, py = rng.uniform() * 5.0;
+    pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(slope * px + 0.2 * rng.uniform()));
+  }
+  addColumns(pts, rng, slope, 200, 3.0);
+  for (double cell : {0.0, 0.03, 0.1}) {
+    const GridIndex2D index(pts, cell);
+    std::size_t found = 0, touched = 0, in_discs = 0;
+    for (int q = 0; q < 300; ++q) {
+      float x, y, r;  // not a structured binding: the lambdas below capture them
+      std::tie(x, y, r) = fieldDisc(rng);
+      // A plane near the ground's, tilted a little either way, through the ground at (x, y).
+      const Eigen::Vector3d n = Eigen::Vector3d(-slope + 0.1 * (rng.uniform() - 0.5), 0.1 * (rng.uniform() - 0.5), 1.0).normalized();
+      const Eigen::Vector3d c(x, y, slope * x);
+      const double lowest = 0.3, highest = 0.8;
+      const auto height = [&](const Eigen::Vector3f& p) { return n.dot(p.cast<double>() - c); };
+      const auto in_band = [&](const Eigen::Vector3f& p) { return height(p) >= lowest && height(p) < highest; };
+      std::vector<Eigen::Vector3f> want, got;
+      index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
+        ++in_discs;
+        if (in_band(p)) want.push_back(p);
+      });
+      index.forEachInRadiusNearPlane(x, y, r, c, n, lowest, highest, [&](const Eigen::Vector3f& p) {
+        ++touched;
+        if (in_band(p)) got.push_back(p);
+      });
+      ASSERT_EQ(got, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
+      found += want.size();
+    }
+    EXPECT_GT(found, 0u) << "cell " << cell;
+    EXPECT_LT(touched * 5, in_discs) << "cell " << cell << ": the grass and the tops are passed over";
+  }
+  const GridIndex2D index(pts, 0.1);
+  std::size_t all = 0, kept = 0;
+  index.forEachInRadius(5.0f, 2.5f, 1.0f, [&](const Eigen::Vector3f&) { ++all; });
+  index.forEachInRadiusNearPlane(5.0f, 2.5f, 1.0f, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 0.3, 0.8,
+                                 [&](const Eigen::Vector3f&) { ++kept; });
+  EXPECT_EQ(kept, all);
 }
 
 TEST(GridIndex2D, PointsOfACellAreHighestFirst) {

@@ -436,20 +436,42 @@ TEST_F(TerrainChecker, BothMotionChecksGiveTheSameVerdict) {
   EXPECT_LT(invalid, 360);
 }
 
+// Points of a half-ellipsoid dome (a rock) of `radius` and `height` at (cx, cy) on the
+// ground z = `ground`, on a square grid `spacing` apart.
+std::vector<Eigen::Vector3d> dome(double cx, double cy, double radius, double height, double spacing,
+                                  double ground = 0.0) {
+  std::vector<Eigen::Vector3d> pts;
+  for (double x = cx - radius; x <= cx + radius; x += spacing)
+    for (double y = cy - radius; y <= cy + radius; y += spacing) {
+      const double q = 1.0 - ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (radius * radius);
+      if (q > 0.0) pts.emplace_back(x, y, ground + height * std::sqrt(q));
+    }
+  return pts;
+}
+
 // A 4 m × 4 m map of the plane z = gx·x + gy·y (points `spacing` apart) with vertical
-// cylinders of points on it (trunks, rocks: {x, y, radius, height}), its analytic terrain
-// and the space over it.
+// cylinders of points on it (trunks, rocks: {x, y, radius, height}) and domes (rocks,
+// {x, y, radius, height}), its analytic terrain and the space over it.
 struct SlopeScene {
   std::shared_ptr<PointCloudMap> map;
   std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
   ompl::base::SpaceInformationPtr si;
 };
-SlopeScene slopeScene(double gx, double gy, double spacing, const std::vector<std::array<double, 4>>& cylinders) {
-  auto pts = test::tiltedPlane(2.0, 2.0, 2.0, spacing, 0.0, gx, gy);
+SlopeScene slopeScene(double gx, double gy, double spacing, const std::vector<std::array<double, 4>>& cylinders,
+                      const std::vector<std::array<double, 4>>& domes = {}) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& p : test::tiltedPlane(2.0, 2.0, 2.0, spacing, 0.0, gx, gy)) {
+    const auto under = [&](const std::array<double, 4>& d) { return std::hypot(p.x() - d[0], p.y() - d[1]) < d[2]; };
+    if (std::none_of(domes.begin(), domes.end(), under)) pts.push_back(p);  // no return under a rock
+  }
   for (const auto& [x, y, radius, height] : cylinders) {
     const double ground = gx * x + gy * y;
     const auto c = test::trunk(x, y, radius, ground, ground + height, 0.02);
     pts.insert(pts.end(), c.begin(), c.end());
+  }
+  for (const auto& [x, y, radius, height] : domes) {
+    const auto d = dome(x, y, radius, height, 0.02, gx * x + gy * y);
+    pts.insert(pts.end(), d.begin(), d.end());
   }
   SlopeScene scene;
   scene.map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
@@ -560,17 +582,22 @@ TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
   EXPECT_TRUE(checker.isValid(s.get(), side_on));
 }
 
-// The rigid-point cache changes no verdict. Around a trunk and a low rock on ground tilted
-// in x and y, a checker with the cache and one without answer the same for states within
-// `reach` of their lattice node (each asked twice: the cache filled, then hit), beyond it
-// (not cached), and for the states on their own estimates at one heading and at all. The slope is gentle: on a steep one the
+// The rigid-point cache changes no verdict. Around a trunk, a low rock and a dome whose rim
+// is rigid as its flank, on ground tilted in x and y, a checker with the cache and one
+// without answer the same for states within `reach` of their lattice node (each asked
+// twice: the cache filled, then hit), beyond it (not cached), and for the states on their
+// own estimates at one heading and at all. The slope is gentle: on a steep one the
 // footprint's allowance for the box's lean covers for a fetch radius without `reach`
 // (which fails this test here: 40 disagreements).
 TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
-  const SlopeScene scene = slopeScene(0.05, -0.03, 0.02, {{2.0, 2.0, 0.08, 1.5}, {2.6, 1.5, 0.2, 0.35}});
-  ompl_layer::RobotBodyOptions uncached_body;
+  const SlopeScene scene =
+      slopeScene(0.05, -0.03, 0.02, {{2.0, 2.0, 0.08, 1.5}, {2.6, 1.5, 0.2, 0.35}}, {{1.4, 2.5, 0.4, 0.38}});
+  ompl_layer::RobotBodyOptions cached_body;
+  cached_body.flank_reach = 0.2;  // the dome's rim and the low rock's wall below h_crit
+  ompl_layer::RobotBodyOptions uncached_body = cached_body;
   uncached_body.rigid_cache_capacity = 0;
-  const TerrainValidityChecker cached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), {}, scene.map);
+  const TerrainValidityChecker cached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), cached_body,
+                                      scene.map);
   const TerrainValidityChecker uncached(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), uncached_body,
                                         scene.map);
   const double r = 0.15, reach = r;  // TerrainMotionValidator's: a cell's half-diagonal
@@ -580,7 +607,8 @@ TEST(BodyCheckerOnASlope, TheRigidPointCacheChangesNoVerdict) {
   for (int i = 0; i < 4000; ++i) {
     // States where the box's ends and corners reach the obstacle, nodes up to `reach` away
     // (every tenth beyond it): a node's footprint alone would miss some of their points.
-    const Eigen::Vector2d obstacle = i % 2 == 0 ? Eigen::Vector2d(2.0, 2.0) : Eigen::Vector2d(2.6, 1.5);
+    const Eigen::Vector2d obstacle =
+        i % 3 == 0 ? Eigen::Vector2d(2.0, 2.0) : (i % 3 == 1 ? Eigen::Vector2d(2.6, 1.5) : Eigen::Vector2d(1.4, 2.5));
     const double angle = rng.uniformReal(-kPi, kPi), distance = rng.uniformReal(0.3, 0.7);
     s[0] = obstacle.x() + distance * std::cos(angle);
     s[1] = obstacle.y() + distance * std::sin(angle);
@@ -625,6 +653,117 @@ TEST_F(BodyChecker, LowVegetationAndDisabledBodyPass) {
   EXPECT_THROW(TerrainValidityChecker(si, terrain, nullptr), InputError);
 }
 
+// Points on a ring of `radius` about (cx, cy) at height z, 64 of them.
+void addRing(std::vector<Eigen::Vector3d>& pts, double cx, double cy, double radius, double z) {
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2.0 * kPi * k / 64.0;
+    pts.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a), z);
+  }
+}
+
+// A flat map (no ground returns under the solid objects: the LiDAR cannot see there) with
+// - a 0.4 m dome of radius 0.5 m at (2, 2): its part above h_crit (0.3 m) ends 0.33 m from
+//   the centre, its rim below that reaches 0.5 m;
+// - a flat 0.35 m slab of radius 0.3 m at (0.8, 0.8), ringed by 0.1 m returns at 0.4 m
+//   and 0.03 m returns at 0.35 m from its centre; its solid part (no return within 0.1 m
+//   lies 0.1 m lower) ends 0.2 m from the centre, where the ground returns beside the
+//   slab come within 0.1 m;
+// - the same at (3.2, 0.8) as vegetation: under every top return another 0.2 m deeper.
+class FlankChecker : public ::testing::Test {
+ protected:
+  FlankChecker() {
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& p : test::tiltedPlane(2.0, 2.0, 2.0, 0.02, 0.0, 0.0, 0.0))
+      if ((p.head<2>() - Eigen::Vector2d(2.0, 2.0)).norm() > 0.5 && (p.head<2>() - Eigen::Vector2d(0.8, 0.8)).norm() > 0.3)
+        pts.push_back(p);
+    const auto rock = dome(2.0, 2.0, 0.5, 0.4, 0.02);
+    pts.insert(pts.end(), rock.begin(), rock.end());
+    for (const double cx : {0.8, 3.2}) {
+      for (double x = -0.3; x <= 0.3; x += 0.02)
+        for (double y = -0.3; y <= 0.3; y += 0.02) {
+          if (x * x + y * y > 0.3 * 0.3) continue;
+          pts.emplace_back(cx + x, 0.8 + y, 0.35);
+          if (cx > 2.0) pts.emplace_back(cx + x, 0.8 + y, 0.15);
+        }
+      addRing(pts, cx, 0.8, 0.4, 0.1);
+      addRing(pts, cx, 0.8, 0.35, 0.03);
+    }
+    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+    terrain->lo = {0.0, 0.0};
+    terrain->hi = {4.0, 4.0};
+    terrain->gx = 0.0;  // level, as the map
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 4.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+  }
+  TerrainValidityChecker checker(double reach) const {
+    ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
+    body.flank_reach = reach;
+    body.flank_height = 0.05;
+    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  }
+  ompl::base::ScopedState<> state(double x, double y) const {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    s[0] = x;
+    s[1] = y;
+    return s;
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<PointCloudMap> map;
+  ompl::base::SpaceInformationPtr si;
+};
+
+// Side-on 0.7 m from the dome's centre the padded box (half-width 0.3 m) reaches 0.4 m,
+// over the rim where the dome is 0.24 m high: passable as grass without the flank, rigid
+// with it (0.07 m from the rigid part). At 0.85 m the box clears the whole dome.
+TEST_F(FlankChecker, ARocksRimBelowHCritIsRigidWithinFlankReach) {
+  const double side_on = 0.0;  // heading along x: the box's width along y
+  const TerrainValidityChecker bare = checker(0.0), flank = checker(0.2);
+  EXPECT_TRUE(bare.isValid(state(2.0, 2.7).get(), side_on));
+  EXPECT_FALSE(flank.isValid(state(2.0, 2.7).get(), side_on));
+  EXPECT_TRUE(flank.isValid(state(2.0, 2.85).get(), side_on));
+  // Both see the part above h_crit.
+  EXPECT_FALSE(bare.isValid(state(2.0, 2.6).get(), side_on));
+}
+
+// Side-on at y = 1.48 the box's edge, y = 1.18, is 0.38 m from the slab's centre: over the
+// 0.1 m ring (0.4 m), short of the 0.03 m ring and the slab. The ring is rigid only within
+// reach of the slab's solid part (0.2 m from it); at y = 1.43 the box covers the 0.03 m
+// ring as well, which stands below flank_height. Around the vegetation no return is a
+// flank: its tops are not solid.
+TEST_F(FlankChecker, ReturnsNearASolidTopCountOnlyAboveFlankHeightAndWithinReach) {
+  const double side_on = 0.0;
+  for (const double x : {0.8, 3.2}) {
+    const bool solid = x < 2.0;
+    const auto at = state(x, 1.48), nearer = state(x, 1.43);
+    EXPECT_TRUE(checker(0.0).isValid(at.get(), side_on)) << x;
+    EXPECT_EQ(checker(0.25).isValid(at.get(), side_on), !solid) << x;  // the 0.1 m ring, 0.2 m out
+    EXPECT_TRUE(checker(0.15).isValid(at.get(), side_on)) << x;       // beyond reach
+    EXPECT_TRUE(checker(0.0).isValid(nearer.get(), side_on)) << x;
+    EXPECT_TRUE(checker(0.15).isValid(nearer.get(), side_on)) << x;  // the 0.03 m ring: below flank_height
+  }
+}
+
+TEST_F(FlankChecker, BadFlankOptionsAreRejectedByName) {
+  const auto rejects = [&](double reach, double height, const std::string& field) {
+    ompl_layer::RobotBodyOptions body;
+    body.flank_reach = reach;
+    body.flank_height = height;
+    try {
+      TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+      ADD_FAILURE() << "accepted " << field << " (reach " << reach << ", height " << height << ")";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  rejects(-0.1, 0.05, "flank_reach");
+  rejects(std::nan(""), 0.05, "flank_reach");
+  rejects(std::numeric_limits<double>::infinity(), 0.05, "flank_reach");
+  rejects(0.2, -0.01, "flank_height");
+  rejects(0.2, 0.3, "flank_height");  // h_crit: no point would lie between the two
+  rejects(0.2, std::nan(""), "flank_height");
+}
+
 TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   const ompl_layer::RobotBodyOptions body;
   const RobotConfig robot;
@@ -635,6 +774,8 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.h_crit, TraversabilityModel{}.h_crit);
   EXPECT_EQ(body.s_crit, TraversabilityModel{}.s_crit);
   EXPECT_EQ(body.rise_across, robot.rise_across);
+  EXPECT_EQ(body.flank_reach, robot.flank_reach);
+  EXPECT_EQ(body.flank_height, robot.flank_height);
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

@@ -23,6 +23,8 @@ struct RobotConfig {
   /// Motions also bound the rise to the terrain beside them, under the body
   /// (ompl_layer::RobotBodyOptions::rise_across).
   bool rise_across = true;
+  double flank_reach = 0.2;   ///< ompl_layer::RobotBodyOptions::flank_reach.
+  double flank_height = 0.05; ///< ompl_layer::RobotBodyOptions::flank_height.
 };
 
 /// [problem]: what to plan. Paths are absolute (resolved against the file's directory).

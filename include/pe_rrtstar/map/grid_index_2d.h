@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -59,10 +61,24 @@ class GridIndex2D {
   template <class FloorOfCell, class F>
   void forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& floor_of_cell, F&& f) const;
 
+  /// The points within radius r of (x, y) whose height above a plane, n·(p − c) with n its
+  /// unit normal (n.z > 0, else every point of the disc), may lie in [lowest, highest),
+  /// in forEachInRadius's order: each cell's points are bounded by a floor and a ceiling
+  /// over its box (split into a term per column and one per row), those above the ceiling
+  /// skipped by a binary search (highest first: a canopy over the band costs nothing), and
+  /// only the cells that reach into the disc are visited. The caller tests the height
+  /// itself (the bounds are loose by a cell's tilt).
+  template <class F>
+  void forEachInRadiusNearPlane(float x, float y, float r, const Eigen::Vector3d& c, const Eigen::Vector3d& n,
+                                double lowest, double highest, F&& f) const;
+
   /// Appends every point within radius r of (x, y) to `out` (which is not cleared).
   void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
 
  private:
+  // Calls f for cell c's points with floor <= z < ceiling within sqrt(r2) of (x, y).
+  template <class F>
+  void visitCell(std::size_t c, double floor, double ceiling, float x, float y, float r2, F& f) const;
   // Sorts points_[begin, end) by z, highest first, stably.
   void sortHighestFirst(std::uint32_t begin, std::uint32_t end);
   // Cell coordinate, clamped to [-1, n] so that far-away queries cannot overflow.
@@ -105,6 +121,21 @@ void GridIndex2D::forEachInRadius(float x, float y, float r, F&& f) const {
   });
 }
 
+template <class F>
+void GridIndex2D::visitCell(std::size_t c, double floor, double ceiling, float x, float y, float r2, F& f) const {
+  const double top = static_cast<double>(cell_max_z_[c]);
+  if (!(top >= floor)) return;  // the whole cell is below
+  const Point* p = points_.data() + cell_start_[c];
+  const Point* const end = points_.data() + cell_start_[c + 1];
+  if (top >= ceiling)  // highest first (a NaN z sorts last): skip those above
+    p = std::partition_point(p, end, [&](const Point& q) { return static_cast<double>(q.z()) >= ceiling; });
+  for (; p != end; ++p) {
+    if (static_cast<double>(p->z()) < floor) break;  // so is every later point
+    const float dx = p->x() - x, dy = p->y() - y;
+    if (dx * dx + dy * dy <= r2) f(*p);
+  }
+}
+
 template <class FloorOfCell, class F>
 void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& floor_of_cell, F&& f) const {
   if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
@@ -123,14 +154,56 @@ void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& 
       if (cell_start_[c] == cell_start_[c + 1]) continue;
       const double xlo = cx == 0 ? -1e30 : lower_.x() + cx * cell - margin;
       const double xhi = cx == nx_ - 1 ? 1e30 : lower_.x() + (cx + 1) * cell + margin;
-      const double floor = floor_of_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi));
-      if (!(static_cast<double>(cell_max_z_[c]) >= floor)) continue;  // the whole cell is below
-      for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
-        const Point& p = points_[i];
-        if (static_cast<double>(p.z()) < floor) break;  // so is every later point (a NaN z sorts last)
-        const float dx = p.x() - x, dy = p.y() - y;
-        if (dx * dx + dy * dy <= r2) f(p);
-      }
+      visitCell(c, floor_of_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi)),
+                std::numeric_limits<double>::infinity(), x, y, r2, f);
+    }
+  }
+}
+
+template <class F>
+void GridIndex2D::forEachInRadiusNearPlane(float x, float y, float r, const Eigen::Vector3d& c,
+                                           const Eigen::Vector3d& n, double lowest, double highest, F&& f) const {
+  if (!(n.z() > 0.0)) {
+    forEachInRadius(x, y, r, f);
+    return;
+  }
+  if (points_.empty() || !std::isfinite(x) || !std::isfinite(y) || !(r >= 0.0f) || !std::isfinite(r)) return;
+  const std::int64_t x0 = std::max<std::int64_t>(cellX(x - r), 0), x1 = std::min(cellX(x + r), nx_ - 1);
+  const std::int64_t y0 = std::max<std::int64_t>(cellY(y - r), 0), y1 = std::min(cellY(y + r), ny_ - 1);
+  if (x1 < x0 || y1 < y0) return;
+  const float r2 = r * r;
+  const double cell = cell_size_, margin = 1e-3 + 1e-6 * cell_size_, inverse_nz = 1.0 / n.z();
+  // Over a cell's box n.xy·(xy − c.xy) lies between the sums of each axis' smaller and
+  // larger corner term. Border cells also hold the points clamped into them: their box
+  // reaches the bounds.
+  const auto edges = [&](std::int64_t k, std::int64_t count, float lower) {
+    return std::pair<double, double>{k == 0 ? -1e30 : lower + k * cell - margin,
+                                     k == count - 1 ? 1e30 : lower + (k + 1) * cell + margin};
+  };
+  const auto terms = [](double a, std::pair<double, double> e, double centre) {
+    const double u = a * (e.first - centre), v = a * (e.second - centre);
+    return std::pair<double, double>{std::min(u, v), std::max(u, v)};
+  };
+  std::vector<std::pair<double, double>> column(static_cast<std::size_t>(x1 - x0 + 1));
+  for (std::int64_t cx = x0; cx <= x1; ++cx)
+    column[static_cast<std::size_t>(cx - x0)] = terms(n.x(), edges(cx, nx_, lower_.x()), c.x());
+  for (std::int64_t cy = y0; cy <= y1; ++cy) {
+    const auto [ylo, yhi] = edges(cy, ny_, lower_.y());
+    // The columns whose cells reach the disc in this row.
+    const double dy = std::max({0.0, ylo - y, y - yhi});
+    if (dy > r) continue;
+    const double half = std::sqrt(static_cast<double>(r) * r - dy * dy) + margin;
+    const std::int64_t first = std::max(x0, cellX(static_cast<float>(x - half)));
+    const std::int64_t last = std::min(x1, cellX(static_cast<float>(x + half)));
+    const auto [row_least, row_most] = terms(n.y(), {ylo, yhi}, c.y());
+    const double floor_base = c.z() + (lowest - row_most) * inverse_nz;
+    const double ceiling_base = c.z() + (highest - row_least) * inverse_nz;
+    const std::int64_t row = cy * nx_;
+    for (std::int64_t cx = first; cx <= last; ++cx) {
+      const std::size_t k = static_cast<std::size_t>(row + cx);
+      if (cell_start_[k] == cell_start_[k + 1]) continue;
+      const auto [col_least, col_most] = column[static_cast<std::size_t>(cx - x0)];
+      visitCell(k, floor_base - col_most * inverse_nz, ceiling_base - col_least * inverse_nz, x, y, r2, f);
     }
   }
 }

@@ -10,6 +10,8 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include <cstddef>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -45,6 +47,17 @@ struct RobotBodyOptions {
   /// next check point's box covers. With the defaults the tested half-width, 0.3 m, is
   /// `perrt eval`'s default robot radius. >= 0.
   double padding = 0.1;
+  /// The flank below h_crit of a solid rigid structure (a rock's rim, which a rounded rock
+  /// has all around its part above h_crit): map points more than flank_height above the
+  /// S-Plane and within flank_reach, horizontally, of a solid rigid point are rigid too.
+  /// A rigid point is solid when no return within 0.1 m of it lies more than 0.1 m below
+  /// it: vegetation (a bush's top, a tall blade of grass) scatters its returns in depth, a
+  /// rock's cap does not. Metres; flank_reach 0 turns it off. On 200 unseen scenes it cut
+  /// the paths within 0.3 m of a rock from 34 to 12 (docs/reliability.md).
+  double flank_reach = 0.2;
+  /// Returns lower than this above the S-Plane are the ground itself, not a flank. In
+  /// [0, h_crit), metres.
+  double flank_height = 0.05;
   double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
@@ -66,8 +79,9 @@ struct RobotBodyOptions {
 /// (x, y, z_S) + n·height/2 with n the S-Plane normal, rotated by the heading about n.
 /// Rigid points are map points within the box's circumscribed footprint circle (widened by
 /// the lean of its top on a slope) that stand more than h_crit above the S-Plane; each
-/// stands for the structure under it down to the S-Plane (a trunk's base, a rock's flank):
-/// only when some exist (rare) is the box tested against a vertical capsule of
+/// stands for the structure under it down to the S-Plane (a trunk's base, a rock's flank),
+/// and with `flank_reach` the returns beside a solid one are rigid too (its rim below
+/// h_crit): only when some exist (rare) is the box tested against a vertical capsule of
 /// `point_radius` from each point down to the plane (boxMeetsColumn: FCL where the segment
 /// alone does not decide). isValid(state) is
 /// yaw-independent and conservative: it requires every one of `yaw_samples` headings to be
@@ -148,11 +162,15 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// Radius of the body's footprint circle on a plane of normal n, metres.
   double footprintRadius(const Eigen::Vector3d& n) const;
   /// Calls f(local, input) for every map point within 2D `radius` of e's centre standing
-  /// between h_crit and the body's top above e's S-Plane.
+  /// between h_crit and the body's top above e's S-Plane, and for the flank points
+  /// (RobotBodyOptions::flank_reach) within it.
   template <class F>
   void forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
   LocalPoints rigidPointsNear(const TerrainEstimate& node, double reach) const;
+  /// Whether the map's local point `i` is solid (RobotBodyOptions::flank_reach), memoised:
+  /// it depends on the map alone.
+  bool solidPoint(std::size_t i) const;
 
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
@@ -160,6 +178,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   std::shared_ptr<const PointCloudMap> map_;
   std::vector<double> all_yaws_;
   std::unique_ptr<RigidCache> rigid_cache_;  ///< Null when body_.rigid_cache_capacity is 0.
+  /// Per local map point: 0 not yet known, 1 solid, 2 not. Null without flanks.
+  std::unique_ptr<std::atomic<std::uint8_t>[]> solid_;
 };
 
 }  // namespace pe_rrtstar::ompl_layer
