@@ -128,6 +128,19 @@ std::tuple<float, float, float> fieldDisc(SplitMix64& rng) {
   return {x, y, r};
 }
 
+// For each of three cell sizes, body(index, x, y, r) on 300 field discs, then done(cell).
+template <class Body, class Done>
+void overFieldDiscs(const std::vector<Eigen::Vector3f>& pts, SplitMix64& rng, Body&& body, Done&& done) {
+  for (double cell : {0.0, 0.03, 0.1}) {
+    const GridIndex2D index(pts, cell);
+    for (int q = 0; q < 300; ++q) {
+      const auto [x, y, r] = fieldDisc(rng);
+      body(index, x, y, r);
+    }
+    done(cell);
+  }
+}
+
 // A sloped ground of grass below a height, a few blades above it, and a few tall columns
 // (trunks) standing on it: a floor h above the slope passes over the grass, yet the points
 // above it are brute force's, in forEachInRadius's order.
@@ -146,30 +159,30 @@ TEST(GridIndex2D, QueryAboveASlopeFindsTheColumnsInTheIndexOrder) {
   // Floor over a box: the slope's lowest height in it plus h (the box's x ends clamped).
   const auto floor = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d&) { return ground(std::max(lo.x(), -1e6)) + h; };
   const auto above = [&](const Eigen::Vector3f& p) { return p.z() > ground(p.x()) + h; };
-  for (double cell : {0.0, 0.03, 0.1}) {
-    const GridIndex2D index(pts, cell);
-    std::size_t found = 0, touched = 0, in_discs = 0;
-    for (int q = 0; q < 300; ++q) {
-      float x, y, r;  // not a structured binding: the lambdas below capture them
-      std::tie(x, y, r) = fieldDisc(rng);
-      std::vector<Eigen::Vector3f> want, got;
-      index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
-        ++in_discs;
-        if (above(p)) want.push_back(p);
+  std::size_t found = 0, touched = 0, in_discs = 0;
+  overFieldDiscs(
+      pts, rng,
+      [&](const GridIndex2D& index, float x, float y, float r) {
+        std::vector<Eigen::Vector3f> want, got;
+        index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
+          ++in_discs;
+          if (above(p)) want.push_back(p);
+        });
+        index.forEachInRadiusAbove(x, y, r, floor, [&](const Eigen::Vector3f& p) {
+          ++touched;
+          if (above(p)) got.push_back(p);
+        });
+        ASSERT_EQ(got, want) << "cell " << index.cellSize() << " query (" << x << ", " << y << ", " << r << ")";
+        std::size_t brute = 0;
+        for (const auto& p : bruteForce(pts, x, y, r)) brute += above(p);
+        ASSERT_EQ(want.size(), brute);
+        found += want.size();
+      },
+      [&](double cell) {
+        EXPECT_GT(found, 0u) << "cell " << cell;
+        EXPECT_LT(touched * 10, in_discs) << "cell " << cell << ": the grass is passed over";
+        found = touched = in_discs = 0;
       });
-      index.forEachInRadiusAbove(x, y, r, floor, [&](const Eigen::Vector3f& p) {
-        ++touched;
-        if (above(p)) got.push_back(p);
-      });
-      ASSERT_EQ(got, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
-      std::size_t brute = 0;
-      for (const auto& p : bruteForce(pts, x, y, r)) brute += above(p);
-      ASSERT_EQ(want.size(), brute);
-      found += want.size();
-    }
-    EXPECT_GT(found, 0u) << "cell " << cell;
-    EXPECT_LT(touched * 10, in_discs) << "cell " << cell << ": the grass is passed over";
-  }
 }
 
 // forEachInRadiusNearPlane: on a sloped field of grass with columns standing on it, the
@@ -186,33 +199,34 @@ TEST(GridIndex2D, QueryNearAPlaneFindsTheBandInTheIndexOrder) {
     pts.emplace_back(static_cast<float>(px), static_cast<float>(py), static_cast<float>(slope * px + 0.2 * rng.uniform()));
   }
   addColumns(pts, rng, slope, 200, 3.0);
-  for (double cell : {0.0, 0.03, 0.1}) {
-    const GridIndex2D index(pts, cell);
-    std::size_t found = 0, touched = 0, in_discs = 0;
-    for (int q = 0; q < 300; ++q) {
-      float x, y, r;  // not a structured binding: the lambdas below capture them
-      std::tie(x, y, r) = fieldDisc(rng);
-      // A plane near the ground's, tilted a little either way, through the ground at (x, y).
-      const Eigen::Vector3d n = Eigen::Vector3d(-slope + 0.1 * (rng.uniform() - 0.5), 0.1 * (rng.uniform() - 0.5), 1.0).normalized();
-      const Eigen::Vector3d c(x, y, slope * x);
-      const double lowest = 0.3, highest = 0.8;
-      const auto height = [&](const Eigen::Vector3f& p) { return n.dot(p.cast<double>() - c); };
-      const auto in_band = [&](const Eigen::Vector3f& p) { return height(p) >= lowest && height(p) < highest; };
-      std::vector<Eigen::Vector3f> want, got;
-      index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
-        ++in_discs;
-        if (in_band(p)) want.push_back(p);
+  std::size_t found = 0, touched = 0, in_discs = 0;
+  overFieldDiscs(
+      pts, rng,
+      [&](const GridIndex2D& index, float x, float y, float r) {
+        // A plane near the ground's, tilted a little either way, through the ground at (x, y).
+        const Eigen::Vector3d n =
+            Eigen::Vector3d(-slope + 0.1 * (rng.uniform() - 0.5), 0.1 * (rng.uniform() - 0.5), 1.0).normalized();
+        const Eigen::Vector3d c(x, y, slope * x);
+        const double lowest = 0.3, highest = 0.8;
+        const auto height = [&](const Eigen::Vector3f& p) { return n.dot(p.cast<double>() - c); };
+        const auto in_band = [&](const Eigen::Vector3f& p) { return height(p) >= lowest && height(p) < highest; };
+        std::vector<Eigen::Vector3f> want, got;
+        index.forEachInRadius(x, y, r, [&](const Eigen::Vector3f& p) {
+          ++in_discs;
+          if (in_band(p)) want.push_back(p);
+        });
+        index.forEachInRadiusNearPlane(x, y, r, c, n, lowest, highest, [&](const Eigen::Vector3f& p) {
+          ++touched;
+          if (in_band(p)) got.push_back(p);
+        });
+        ASSERT_EQ(got, want) << "cell " << index.cellSize() << " query (" << x << ", " << y << ", " << r << ")";
+        found += want.size();
+      },
+      [&](double cell) {
+        EXPECT_GT(found, 0u) << "cell " << cell;
+        EXPECT_LT(touched * 5, in_discs) << "cell " << cell << ": the grass and the tops are passed over";
+        found = touched = in_discs = 0;
       });
-      index.forEachInRadiusNearPlane(x, y, r, c, n, lowest, highest, [&](const Eigen::Vector3f& p) {
-        ++touched;
-        if (in_band(p)) got.push_back(p);
-      });
-      ASSERT_EQ(got, want) << "cell " << cell << " query (" << x << ", " << y << ", " << r << ")";
-      found += want.size();
-    }
-    EXPECT_GT(found, 0u) << "cell " << cell;
-    EXPECT_LT(touched * 5, in_discs) << "cell " << cell << ": the grass and the tops are passed over";
-  }
   const GridIndex2D index(pts, 0.1);
   std::size_t all = 0, kept = 0;
   index.forEachInRadius(5.0f, 2.5f, 1.0f, [&](const Eigen::Vector3f&) { ++all; });
