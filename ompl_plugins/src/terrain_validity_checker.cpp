@@ -203,8 +203,9 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     }
     return false;
   };
+  // The scan of `radius` itself keeps only the disc's points (inside()'s test).
   scan(radius, body_.flank_height, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
-    if (h > body_.flank_height && h <= body_.h_crit && inside(local) && nearTop(local)) f(local, p);
+    if (h > body_.flank_height && h <= body_.h_crit && nearTop(local)) f(local, p);
   });
 }
 
