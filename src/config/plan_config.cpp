@@ -1,6 +1,7 @@
 #include "pe_rrtstar/config/plan_config.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/config/estimator_config.h"
 
 #include <cerrno>
@@ -154,6 +155,19 @@ void readOutput(PlanConfig& c) {
   }
 }
 
+// [robot] flank_height is measured against the estimator's h_crit: checked here, where the
+// entry's file and line are known, rather than by the checker that receives both numbers.
+void checkRobotAgainstEstimator(const PlanConfig& c) {
+  const double h_crit = c.estimator.traversability.h_crit;
+  if (c.robot.flank_height < h_crit) return;
+  const std::string problem = "must be below the estimator's h_crit (" + formatShortest(h_crit) + " m)";
+  if (const IniEntry* e = c.file.find("robot", "flank_height")) throwEntryError(*e, problem);
+  // The default flank_height, against an h_crit the file lowered to it or below.
+  const IniEntry* h = c.file.find("estimator", "h_crit");
+  if (h == nullptr) throw InputError(c.file.source() + ": [robot] flank_height " + problem);
+  throwEntryError(*h, "must be above [robot] flank_height (" + formatShortest(c.robot.flank_height) + " m, the default)");
+}
+
 void checkSections(const IniFile& f) {
   static const std::set<std::string> known = {"problem", "planner", "estimator", "robot", "benchmark", "output", "scene"};
   for (const IniEntry& e : f.entries())
@@ -183,6 +197,7 @@ PlanConfig PlanConfig::fromIni(IniFile file, const std::string& directory) {
   readBenchmark(c);
   readOutput(c);
   applyEstimatorConfig(c.file, c.estimator);
+  checkRobotAgainstEstimator(c);
   return c;
 }
 

@@ -148,7 +148,7 @@ TEST_F(BadInput, NonPositiveRadiiAndSizes) {
   expectFailure("--set robot.width=-1", {"robot.width", "must be > 0"});
   expectFailure("--set robot.padding=-0.1", {"robot.padding", "must be >= 0"});
   expectFailure("--set robot.flank_reach=-0.2", {"robot.flank_reach", "must be >= 0"});
-  expectFailure("--set robot.flank_height=0.3", {"flank_height must lie in [0, h_crit)", "got 0.3"});
+  expectFailure("--set robot.flank_height=0.3", {"robot.flank_height = '0.3'", "must be below the estimator's h_crit (0.3 m)"});
 }
 
 TEST_F(BadInput, AlphasNotSummingToOne) {

@@ -114,6 +114,21 @@ TEST(PlanConfig, UnknownSectionsKeysAndBadValuesNameFileLineAndKey) {
   EXPECT_NE(errorOf(path).find("'radius'"), std::string::npos) << errorOf(path);
   test::writeText(path, minimal + "[planner]\ntime_limit = 0\n");
   EXPECT_NE(errorOf(path).find(":9: planner.time_limit = '0': must be > 0"), std::string::npos) << errorOf(path);
+  // flank_height against the estimator's h_crit, at the entry that makes them cross.
+  test::writeText(path, minimal + "[robot]\nflank_height = 0.3\n");
+  e = errorOf(path);
+  EXPECT_NE(e.find(path + ":9: robot.flank_height = '0.3': must be below the estimator's h_crit (0.3 m)"),
+            std::string::npos) << e;
+  test::writeText(path, minimal + "[estimator]\nh_crit = 0.2\n[robot]\nflank_height = 0.25\n");
+  e = errorOf(path);
+  EXPECT_NE(e.find(path + ":11: robot.flank_height = '0.25': must be below the estimator's h_crit (0.2 m)"),
+            std::string::npos) << e;
+  test::writeText(path, minimal + "[estimator]\nh_crit = 0.05\n");
+  e = errorOf(path);
+  EXPECT_NE(e.find(path + ":9: estimator.h_crit = '0.05': must be above [robot] flank_height (0.05 m"),
+            std::string::npos) << e;
+  test::writeText(path, minimal + "[estimator]\nh_crit = 0.2\n[robot]\nflank_height = 0.19\n");
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path).robot.flank_height, 0.19);
   test::writeText(path, minimal + "bounds.low.x = 0\n");
   EXPECT_NE(errorOf(path).find("all four"), std::string::npos);
 }
