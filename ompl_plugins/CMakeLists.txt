@@ -7,7 +7,8 @@ set_target_properties(pe_rrtstar_ompl PROPERTIES
 target_include_directories(pe_rrtstar_ompl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pe_rrtstar_ompl PUBLIC pe_rrtstar::core ompl::ompl PRIVATE fcl)
+find_package(Threads REQUIRED)  # PERRTstar's prefetch_estimates helper thread
+target_link_libraries(pe_rrtstar_ompl PUBLIC pe_rrtstar::core ompl::ompl PRIVATE fcl Threads::Threads)
 pe_rrtstar_set_warnings(pe_rrtstar_ompl)
 target_sources(pe_rrtstar_ompl PRIVATE
   src/planar_state_space.cpp
@@ -20,6 +21,7 @@ target_sources(pe_rrtstar_ompl PRIVATE
   src/traversability_objective.cpp
   src/path_cost.cpp
   src/perrtstar.cpp
+  src/estimate_prefetcher.cpp
   src/grid_terrain_estimator.cpp
   src/prev_map_rrtstar.cpp
   src/planner_factory.cpp)

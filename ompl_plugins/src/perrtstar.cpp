@@ -4,14 +4,17 @@
 #include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/ompl/planar_nearest_neighbors.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
+#include "pe_rrtstar/ompl/terrain_motion_validator.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -72,6 +75,8 @@ PERRTstar::PERRTstar(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<
   declareParam<double>("inflation_radius", this, &PERRTstar::setInflationRadius, &PERRTstar::getInflationRadius,
                        "0.:0.05:10.");
   declareParam<double>("path_bias", this, &PERRTstar::setPathBias, &PERRTstar::getPathBias, "0.:.05:.95");
+  declareParam<bool>("prefetch_estimates", this, &PERRTstar::setPrefetchEstimates, &PERRTstar::getPrefetchEstimates,
+                     "0,1");
   declareParam<double>("path_bias_radius", this, &PERRTstar::setPathBiasRadius, &PERRTstar::getPathBiasRadius,
                        "0.05:0.05:100.");
   // Re-declared so that setting them by name goes through the checking setters.
@@ -238,7 +243,10 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
   Scratch scratch{makeMotion(), {}, {}};
   const MotionPtr target = makeMotion();
   const MotionPtr steer = makeMotion();  // only its state is used
+  const std::unique_ptr<EstimatePrefetcher> prefetcher = makePrefetcher();  // stopped on return
+  double published = std::numeric_limits<double>::infinity();  // the best cost the prefetcher has
   while (!ptc && !opt_->isSatisfied(bestCost_)) {
+    if (prefetcher) publishBest(*prefetcher, published);
     ++iterations_;
     if (!sample(target->state, goal_s)) continue;
     Motion* nearest = nn_->nearest(target.get());
@@ -253,6 +261,41 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
   }
   supports_.erase(scratch.probe.get());  // the probe is freed on return
   return reportSolution();
+}
+
+std::unique_ptr<EstimatePrefetcher> PERRTstar::makePrefetcher() const {
+  if (!prefetch_estimates_ || startMotions_.empty()) return nullptr;
+  const auto validator = std::dynamic_pointer_cast<const TerrainMotionValidator>(si_->getMotionValidator());
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
+  if (!validator || space.getType() != ompl::base::STATE_SPACE_REAL_VECTOR || space.getDimension() != 2) {
+    OMPL_WARN("%s: prefetch_estimates needs a TerrainMotionValidator on a 2D real vector space; not prefetching.",
+              getName().c_str());
+    return nullptr;
+  }
+  const ompl::base::RealVectorBounds& bounds = space.as<ompl::base::RealVectorStateSpace>()->getBounds();
+  EstimatePrefetcher::Region region;
+  region.low = Eigen::Vector2d(bounds.low[0], bounds.low[1]);
+  region.high = Eigen::Vector2d(bounds.high[0], bounds.high[1]);
+  // The ellipse's foci are the first start and the goal state, as the informed sampler's.
+  region.start = positionOf(startMotions_.front()->state);
+  if (const auto* g = dynamic_cast<const ompl::base::GoalState*>(pdef_->getGoal().get()))
+    region.goal = positionOf(g->getState());
+  // The path-biased samples, widened by as much again: their edges run to neighbours
+  // beside the path.
+  region.corridor_radius = 2.0 * path_bias_radius_;
+  region.corridor_share = path_bias_;
+  constexpr std::uint64_t kSeed = 0x7072656665746368ULL;  // any fixed seed: the draws change no verdict
+  return std::make_unique<EstimatePrefetcher>(region, kSeed,
+                                              [validator](const Eigen::Vector2d& p) { validator->prefetchCell(p); });
+}
+
+void PERRTstar::publishBest(EstimatePrefetcher& prefetcher, double& published) const {
+  if (bestCost_.value() == published) return;
+  published = bestCost_.value();
+  prefetcher.setBound(published);
+  std::vector<Eigen::Vector2d> path;
+  for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) path.push_back(positionOf(m->state));
+  prefetcher.setPath(std::move(path));
 }
 
 void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) {

@@ -157,6 +157,18 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
   max_rise_ = s_crit < 0.5 * kPi ? side_ * std::tan(s_crit) : std::numeric_limits<double>::infinity();
 }
 
+void TerrainMotionValidator::prefetchCell(const Eigen::Vector2d& p) const {
+  constexpr double kMaxCells = 1e8;  // cellsCrossed's limit
+  const Eigen::Vector2d u(LatticeTerrainEstimator::cellCoordinate(p.x(), side_),
+                          LatticeTerrainEstimator::cellCoordinate(p.y(), side_));
+  if (!(u.array().abs() < kMaxCells).all()) return;  // also NaN
+  const Eigen::Vector2d node = nodeAt({static_cast<std::int64_t>(std::floor(u.x())),
+                                       static_cast<std::int64_t>(std::floor(u.y()))});
+  // As SegmentChecks::firstFailure asks: the node's estimate, then its rigid points.
+  const TerrainEstimate e = checker_->estimator()->estimate(node.x(), node.y());
+  if (e.traversable()) checker_->prefetchRigidPoints(e, reach());
+}
+
 // The lattice's cells, walked in the order the segment enters them (Amanatides and Woo):
 // u = p/side + 1/2 (LatticeTerrainEstimator::cellCoordinate) has integer part the cell's
 // index, and the segment crosses one cell boundary at a time, |Δi| + |Δj| of them. At a

@@ -98,6 +98,10 @@ bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, 
   return !check_body || bodyFreeAlongMotion(state, yaw, e, reach);
 }
 
+void TerrainValidityChecker::prefetchRigidPoints(const TerrainEstimate& node, double reach) const {
+  if (rigid_cache_ && checksBody() && std::isfinite(reach)) rigidPointsNear(node, reach);
+}
+
 bool TerrainValidityChecker::bodyFreeAlongMotion(const ompl::base::State* state, double yaw,
                                                  const TerrainEstimate& node, double reach) const {
   return !bodyCollidesOnNodePlane(node, positionOf(state), &yaw, 1, reach);

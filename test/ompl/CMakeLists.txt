@@ -2,7 +2,7 @@ pe_rrtstar_add_test(test_ompl_layer planar_state_space_test.cpp planar_nearest_n
 pe_rrtstar_add_test(test_ompl_checker checker_test.cpp body_collision_test.cpp LIBS pe_rrtstar::ompl fcl)
 pe_rrtstar_add_test(test_ompl_objective objective_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_terrain_problem terrain_problem_test.cpp LIBS pe_rrtstar::ompl)
-pe_rrtstar_add_test(test_ompl_perrtstar perrtstar_test.cpp LIBS pe_rrtstar::ompl)
+pe_rrtstar_add_test(test_ompl_perrtstar perrtstar_test.cpp estimate_prefetcher_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_planners planner_factory_test.cpp LIBS pe_rrtstar::ompl)
 pe_rrtstar_add_test(test_ompl_registry planner_registry_test.cpp LIBS pe_rrtstar::ompl)
 # Generated scenes judged against their ground truth; about 30 s on two cores.

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
@@ -16,11 +18,13 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <unordered_set>
 #include <utility>
@@ -361,6 +365,58 @@ TEST_F(PERRTstarScene, SameSeedSamePath) {
   EXPECT_EQ(first.second, second.second);
 }
 
+// Counts the estimates asked for from threads other than the one that made it.
+class ThreadCountingTerrain : public test::AnalyticTerrain {
+ public:
+  TerrainEstimate estimate(double x, double y) const override {
+    if (std::this_thread::get_id() != owner_) foreign_.fetch_add(1, std::memory_order_relaxed);
+    return AnalyticTerrain::estimate(x, y);
+  }
+  std::size_t foreign() const { return foreign_.load(); }
+
+ private:
+  std::thread::id owner_ = std::this_thread::get_id();
+  mutable std::atomic<std::size_t> foreign_{0};
+};
+
+// prefetch_estimates runs the motion validator's cell work on a second thread: the same
+// tree, iteration for iteration, and the estimates really come from that thread. Without a
+// TerrainMotionValidator it warns and plans alone.
+TEST_F(PERRTstarScene, PrefetchingEstimatesGrowsTheSameTree) {
+  struct Run {
+    std::vector<Eigen::Vector2d> path;
+    std::size_t obstacles, vertices, foreign;
+    double cost;
+  };
+  auto run = [&](bool prefetch, bool terrain_validator = true) {
+    ompl::RNG::setSeed(11);
+    auto counting = std::make_shared<ThreadCountingTerrain>();
+    counting->obstacles = terrain->obstacles;
+    test::Scene scene(counting, {1.0, 1.0}, {9.0, 1.0});
+    if (!terrain_validator) {
+      scene.si->setMotionValidator(std::make_shared<ompl::base::DiscreteMotionValidator>(scene.si));
+      scene.si->setup();
+    }
+    auto planner = makePlanner(scene);
+    planner->setPrefetchEstimates(prefetch);
+    EXPECT_EQ(solveIterations(*planner, 2000), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ompl::base::PlannerData data(scene.si);
+    planner->getPlannerData(data);
+    return Run{solvedPath(scene), planner->numObstacles(), data.numVertices(), counting->foreign(),
+               planner->bestCost().value()};
+  };
+  const Run alone = run(false), prefetched = run(true);
+  EXPECT_EQ(alone.foreign, 0u);
+  EXPECT_GT(prefetched.foreign, 0u);
+  EXPECT_EQ(prefetched.cost, alone.cost);
+  EXPECT_EQ(prefetched.obstacles, alone.obstacles);
+  EXPECT_EQ(prefetched.vertices, alone.vertices);
+  ASSERT_EQ(prefetched.path.size(), alone.path.size());
+  for (std::size_t i = 0; i < alone.path.size(); ++i) EXPECT_EQ(prefetched.path[i], alone.path[i]) << i;
+  const Run discrete = run(true, false);
+  EXPECT_EQ(discrete.foreign, 0u);
+}
+
 // Forwards every cost to a TraversabilityObjective without being one, so PERRTstar costs
 // its edges through motionCost(state, state) instead of its remembered Supports. With
 // weak_heuristic its motionCostHeuristic is 0, admissible but no help.
@@ -475,7 +531,8 @@ TEST(PERRTstarParams, SetByNameThroughParamSet) {
   EXPECT_EQ(planner.getName(), "PERRTstar");
   auto& params = planner.params();
   for (const char* name : {"range", "goal_bias", "rewire_factor", "inflation_radius", "use_k_nearest",
-                           "informed_sampling", "number_sampling_attempts", "path_bias", "path_bias_radius"})
+                           "informed_sampling", "number_sampling_attempts", "path_bias", "path_bias_radius",
+                           "prefetch_estimates"})
     EXPECT_TRUE(params.hasParam(name)) << name;
   EXPECT_FALSE(params.hasParam("tree_pruning"));
   EXPECT_FALSE(params.hasParam("delay_collision_checking"));
@@ -486,6 +543,9 @@ TEST(PERRTstarParams, SetByNameThroughParamSet) {
   EXPECT_DOUBLE_EQ(planner.getInflationRadius(), 0.4);
   EXPECT_DOUBLE_EQ(planner.getGoalBias(), 0.1);
   EXPECT_DOUBLE_EQ(planner.getRewireFactor(), 1.5);
+  EXPECT_FALSE(planner.getPrefetchEstimates());  // the default
+  EXPECT_TRUE(params.setParam("prefetch_estimates", "1"));
+  EXPECT_TRUE(planner.getPrefetchEstimates());
   EXPECT_FALSE(params.setParams({{"no_such_parameter", "1"}}));
   EXPECT_FALSE(params.setParam("no_such_parameter", "1"));
   EXPECT_THROW(params.setParam("inflation_radius", "-1"), InputError);

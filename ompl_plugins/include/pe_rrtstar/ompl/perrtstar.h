@@ -4,6 +4,7 @@
 /// InflationCheck inside the tree expansion.
 
 #include "pe_rrtstar/estimation/terrain_estimate.h"
+#include "pe_rrtstar/ompl/estimate_prefetcher.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
 
@@ -51,7 +52,8 @@ namespace pe_rrtstar::ompl_layer {
 /// lies outside their limits with an InputError naming planner, parameter and value):
 /// range [0, 10000] m (0: automatic), goal_bias [0, 1], rewire_factor [1, 2],
 /// use_k_nearest {0,1}, number_sampling_attempts [10, 100000], informed_sampling {0,1},
-/// inflation_radius [0, 10] m, path_bias [0, 0.95], path_bias_radius [0.05, 100] m. Setters
+/// inflation_radius [0, 10] m, path_bias [0, 0.95], path_bias_radius [0.05, 100] m,
+/// prefetch_estimates {0,1}. Setters
 /// are order-independent.
 /// Progress properties: "best cost REAL", "iterations INTEGER", "obstacles INTEGER",
 /// "pruned nodes INTEGER". Reproducible under ompl::RNG::setSeed when the estimator is
@@ -97,6 +99,19 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// \throws InputError otherwise.
   void setPathBiasRadius(double radius);
   double getPathBiasRadius() const { return path_bias_radius_; }
+
+  /// Whether solve() runs an EstimatePrefetcher beside the search (default false): a
+  /// second thread estimates the terrain lattice's nodes where the planner samples (near
+  /// the best path, in twice path_bias_radius, with probability path_bias; else over the
+  /// informed ellipse of the best cost, the whole bounds before the first solution) through
+  /// the space's
+  /// TerrainMotionValidator, ahead of the motion checks that ask for them. The tree is the
+  /// same with or without it, iteration for iteration (no verdict depends on a cache);
+  /// only the wall time to it changes, on a second core. Ignored, with a warning, when the
+  /// motion validator is not a TerrainMotionValidator or the space is not a 2D
+  /// RealVectorStateSpace.
+  void setPrefetchEstimates(bool on) { prefetch_estimates_ = on; }
+  bool getPrefetchEstimates() const { return prefetch_estimates_; }
 
   // These hide RRTstar's unchecked setters (which take any value: a negative range silently
   // means "automatic", a goal bias of 2 always samples the goal).
@@ -152,6 +167,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
  private:
   struct Scratch;
   void addStartMotions();
+  /// The prefetcher of setPrefetchEstimates for this solve(), or null.
+  std::unique_ptr<EstimatePrefetcher> makePrefetcher() const;
+  /// Hands the prefetcher the best cost and path when the cost differs from `published`.
+  void publishBest(EstimatePrefetcher& prefetcher, double& published) const;
   bool allocateSamplers();
   bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
   void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
@@ -179,6 +198,7 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   double inflation_radius_ = 0.25;
   double path_bias_ = 0.5;
   double path_bias_radius_ = kDefaultPathBiasRadius;
+  bool prefetch_estimates_ = false;
   std::atomic<std::size_t> pruned_nodes_{0};
   /// The best path's vertices (goal first) for sampleNearBestPath; emptied whenever the
   /// best goal motion or its cost changes, which is whenever the path can have changed.

@@ -68,6 +68,14 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   /// \throws InputError if a or b is not finite or the segment crosses more than 10⁸ cells.
   std::vector<LatticeCell> cellsCrossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
+  /// Does the terrain work a motion through the lattice cell holding p (metres) starts
+  /// with: estimates the cell's node and, when it is traversable, looks up the rigid points
+  /// the body check poses on its plane (TerrainValidityChecker::prefetchRigidPoints). Both
+  /// land in caches that no verdict depends on, so calling it ahead of the checks
+  /// (EstimatePrefetcher) only makes them cheaper. Thread-safe; p not finite or beyond the
+  /// lattice cellsCrossed walks is ignored.
+  void prefetchCell(const Eigen::Vector2d& p) const;
+
  private:
   class SegmentChecks;
   /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.

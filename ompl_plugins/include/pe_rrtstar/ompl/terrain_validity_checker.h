@@ -126,6 +126,10 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// and passed the quick checks itself.
   bool bodyFreeAlongMotion(const ompl::base::State* state, double yaw, const TerrainEstimate& node,
                            double reach) const;
+  /// Fills the rigid-point cache for bodies posed on `node`'s S-Plane within `reach`
+  /// metres of it, the look-up bodyFreeAlongMotion makes, when the cache and the body check
+  /// are on: work done ahead (TerrainMotionValidator::prefetchCell), no verdict changes.
+  void prefetchRigidPoints(const TerrainEstimate& node, double reach) const;
   double clearance(const ompl::base::State* state) const override;
 
   /// The checks that need no estimate: bounds, finite coordinates, inflation. False means
