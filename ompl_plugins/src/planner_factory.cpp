@@ -8,6 +8,7 @@
 #include "pe_rrtstar/ompl/pro_rrtstar.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
+#include <ompl/base/GenericParam.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -79,6 +80,11 @@ namespace {
 // not parse or that the planner rejects.
 void setDeclaredParameter(ompl::base::Planner& planner, const IniEntry& e) {
   auto& params = planner.params();
+  // OMPL reads every bool but "", "0" and "false" (some spellings) as true: "2", "yes" and
+  // "flase" would all switch an option on.
+  if (dynamic_cast<const ompl::base::SpecificParam<bool>*>(params.getParams().at(e.key).get()) != nullptr &&
+      e.value != "0" && e.value != "1" && e.value != "true" && e.value != "false")
+    throwEntryError(e, "not a boolean (true, false, 1 or 0) for planner '" + planner.getName() + "'");
   bool accepted = false;
   try {
     accepted = params.setParam(e.key, e.value);

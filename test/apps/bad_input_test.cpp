@@ -183,6 +183,11 @@ TEST_F(BadInput, PlannerParametersOutOfRange) {
   expectFailure("--set planner.range=nan", {"planner.range = 'nan'", "not a value planner 'PERRTstar' reads"});
   expectFailure("--set planner.inflation_radius=-1", {"planner.inflation_radius = '-1'", "inflation_radius must be"});
   expectFailure("--set planner.name=PFRRTstar --set planner.goal_bias=-0.1", {"PFRRTstar: goal_bias must be"});
+  // OMPL itself would read any of these as true.
+  for (const char* value : {"2", "yes", "flase", "True"})
+    expectFailure(std::string("--set planner.prefetch_estimates=") + value,
+                  {std::string("planner.prefetch_estimates = '") + value + "'", "not a boolean (true, false, 1 or 0)"});
+  expectFailure("--set planner.informed_sampling=on", {"planner.informed_sampling = 'on'", "not a boolean"});
 }
 
 TEST_F(BadInput, NonPositiveOrNonFiniteTimeLimit) {
