@@ -124,6 +124,7 @@ plan "planner range -1" --set planner.range=-1 --set planner.time_limit=3
 plan "planner goal_bias 2" --set planner.goal_bias=2
 plan "planner rewire_factor -1" --set planner.rewire_factor=-1
 plan "planner number_sampling_attempts -1" --set planner.number_sampling_attempts=-1
+plan "planner prefetch_estimates yes" --set planner.prefetch_estimates=yes
 plan "alphas 0.9 + 0.3 + 0.3" --set estimator.alpha_slope=0.9
 plan "unknown planner" --set planner.name=RRTsharp
 plan "unknown planner parameter" --set planner.rnage=0.5

@@ -260,6 +260,8 @@ ompl::base::PlannerStatus PERRTstar::solve(const ompl::base::PlannerTerminationC
     extend(candidate, nearest, scratch);
   }
   supports_.erase(scratch.probe.get());  // the probe is freed on return
+  if (prefetcher && !prefetcher->error().empty())  // the search met the same error itself, or did not need that cell
+    OMPL_WARN("%s: the estimate prefetcher stopped early: %s", getName().c_str(), prefetcher->error().c_str());
   return reportSolution();
 }
 

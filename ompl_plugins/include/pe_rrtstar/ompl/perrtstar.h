@@ -102,14 +102,14 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
 
   /// Whether solve() runs an EstimatePrefetcher beside the search (default false): a
   /// second thread estimates the terrain lattice's nodes where the planner samples (near
-  /// the best path, in twice path_bias_radius, with probability path_bias; else over the
-  /// informed ellipse of the best cost, the whole bounds before the first solution) through
-  /// the space's
-  /// TerrainMotionValidator, ahead of the motion checks that ask for them. The tree is the
-  /// same with or without it, iteration for iteration (no verdict depends on a cache);
-  /// only the wall time to it changes, on a second core. Ignored, with a warning, when the
-  /// motion validator is not a TerrainMotionValidator or the space is not a 2D
-  /// RealVectorStateSpace.
+  /// the best path, within twice path_bias_radius, with probability path_bias; else over
+  /// the informed ellipse of the best cost, the whole bounds before the first solution)
+  /// through the space's TerrainMotionValidator, ahead of the motion checks that ask for
+  /// them. The tree is the same with or without it, iteration for iteration (no verdict
+  /// depends on a cache); only the wall time to it changes, on a second core, which the
+  /// helper keeps busy while solve() runs (it does not idle once its region is estimated).
+  /// Ignored, with a warning, when the motion validator is not a TerrainMotionValidator or
+  /// the space is not a 2D RealVectorStateSpace.
   void setPrefetchEstimates(bool on) { prefetch_estimates_ = on; }
   bool getPrefetchEstimates() const { return prefetch_estimates_; }
 
