@@ -157,10 +157,12 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
   max_rise_ = s_crit < 0.5 * kPi ? side_ * std::tan(s_crit) : std::numeric_limits<double>::infinity();
 }
 
+Eigen::Vector2d TerrainMotionValidator::cellCoordinates(const Eigen::Vector2d& p) const {
+  return {LatticeTerrainEstimator::cellCoordinate(p.x(), side_), LatticeTerrainEstimator::cellCoordinate(p.y(), side_)};
+}
+
 void TerrainMotionValidator::prefetchCell(const Eigen::Vector2d& p) const {
-  constexpr double kMaxCells = 1e8;  // cellsCrossed's limit
-  const Eigen::Vector2d u(LatticeTerrainEstimator::cellCoordinate(p.x(), side_),
-                          LatticeTerrainEstimator::cellCoordinate(p.y(), side_));
+  const Eigen::Vector2d u = cellCoordinates(p);
   if (!(u.array().abs() < kMaxCells).all()) return;  // also NaN
   const Eigen::Vector2d node = nodeAt({static_cast<std::int64_t>(std::floor(u.x())),
                                        static_cast<std::int64_t>(std::floor(u.y()))});
@@ -176,12 +178,7 @@ void TerrainMotionValidator::prefetchCell(const Eigen::Vector2d& p) const {
 // other one steps, so rounding can neither skip b's cell nor walk past it.
 std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCrossed(const Eigen::Vector2d& a,
                                                                                       const Eigen::Vector2d& b) const {
-  const auto cellCoordinates = [this](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d(LatticeTerrainEstimator::cellCoordinate(p.x(), side_),
-                           LatticeTerrainEstimator::cellCoordinate(p.y(), side_));
-  };
   const Eigen::Vector2d ua = cellCoordinates(a), ub = cellCoordinates(b);
-  constexpr double kMaxCells = 1e8;  // per axis and in all: a segment of 21 000 km at 0.15 m
   if (!(ua.array().abs() < kMaxCells).all() || !(ub.array().abs() < kMaxCells).all() ||
       !((ub - ua).array().abs().sum() < kMaxCells))
     throw InputError("terrain motion validator: the segment (" + std::to_string(a.x()) + ", " + std::to_string(a.y()) +

@@ -78,6 +78,11 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
 
  private:
   class SegmentChecks;
+  /// Cells a segment may cross, per axis and in all: one of 21 000 km at 0.15 m.
+  static constexpr double kMaxCells = 1e8;
+  /// p (metres) in lattice cell units, LatticeTerrainEstimator::cellCoordinate per axis:
+  /// its integer part is the cell's index.
+  Eigen::Vector2d cellCoordinates(const Eigen::Vector2d& p) const;
   /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.
   double reach() const { return resolution_; }
   /// The node of lattice index (i, j), metres.
