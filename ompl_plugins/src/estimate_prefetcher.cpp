@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/random.h"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -42,7 +43,16 @@ EstimatePrefetcher::~EstimatePrefetcher() { stop(); }
 
 void EstimatePrefetcher::stop() {
   stop_.store(true, std::memory_order_relaxed);
+  { const std::lock_guard<std::mutex> lock(mutex_); }  // a waiting thread sees the flag
+  wake_.notify_all();
   if (thread_.joinable()) thread_.join();
+}
+
+void EstimatePrefetcher::setBound(double bound) {
+  bound_.store(bound, std::memory_order_relaxed);
+  if (!std::isfinite(bound)) return;
+  { const std::lock_guard<std::mutex> lock(mutex_); }
+  wake_.notify_all();
 }
 
 std::string EstimatePrefetcher::error() const {
@@ -59,6 +69,12 @@ void EstimatePrefetcher::setPath(std::vector<Eigen::Vector2d> path) {
 void EstimatePrefetcher::run() {
   SplitMix64 rng(seed_);
   const auto uniform01 = [&rng] { return rng.uniform(); };
+  if (region_.wait_for_bound) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] {
+      return stop_.load(std::memory_order_relaxed) || std::isfinite(bound_.load(std::memory_order_relaxed));
+    });
+  }
   try {
     std::shared_ptr<const std::vector<Eigen::Vector2d>> path;
     while (!stop_.load(std::memory_order_relaxed)) {

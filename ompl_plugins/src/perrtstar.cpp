@@ -286,6 +286,7 @@ std::unique_ptr<EstimatePrefetcher> PERRTstar::makePrefetcher() const {
   // beside the path.
   region.corridor_radius = 2.0 * path_bias_radius_;
   region.corridor_share = path_bias_;
+  region.wait_for_bound = true;  // the first solution takes tens of milliseconds; the bounds are too wide to help
   constexpr std::uint64_t kSeed = 0x7072656665746368ULL;  // any fixed seed: the draws change no verdict
   return std::make_unique<EstimatePrefetcher>(region, kSeed,
                                               [validator](const Eigen::Vector2d& p) { validator->prefetchCell(p); });

@@ -121,6 +121,25 @@ TEST(EstimatePrefetcher, VisitsUntilStoppedAndTakesTheLatestPath) {
   EXPECT_EQ(prefetcher.error(), "");
 }
 
+TEST(EstimatePrefetcher, WaitsForAFiniteBoundWhenAskedTo) {
+  auto r = region();
+  r.wait_for_bound = true;
+  std::atomic<int> visits{0};
+  EstimatePrefetcher prefetcher(r, 2, [&](const Eigen::Vector2d&) { ++visits; });
+  prefetcher.setBound(std::numeric_limits<double>::infinity());
+  prefetcher.setPath({{-4.0, 0.0}, {4.0, 0.0}});  // a path alone does not start it
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_EQ(visits.load(), 0);
+  prefetcher.setBound(12.0);
+  EXPECT_TRUE(eventually([&] { return visits.load() > 100; }));
+  // Stopped while waiting, it returns at once.
+  EstimatePrefetcher waiting(r, 2, [&](const Eigen::Vector2d&) { ++visits; });
+  const auto before = std::chrono::steady_clock::now();
+  waiting.stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - before, std::chrono::seconds(1));
+  EXPECT_EQ(waiting.visits(), 0u);
+}
+
 TEST(EstimatePrefetcher, AnExceptionInAVisitEndsTheThreadWithItsMessage) {
   std::atomic<int> visits{0};
   EstimatePrefetcher prefetcher(region(), 1, [&](const Eigen::Vector2d&) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -45,6 +46,9 @@ class EstimatePrefetcher {
     std::optional<Eigen::Vector2d> goal;  ///< Its second; none: the bounds only.
     double corridor_radius = 2.0;        ///< Metres, finite and > 0.
     double corridor_share = 0.5;         ///< In [0, 1].
+    /// Idle until setBound() gives a finite bound (the planner's first solution): before
+    /// it the bounds are the set, far too wide for a few hundred nodes to be of use.
+    bool wait_for_bound = false;
   };
   /// \throws InputError if the bounds are not finite with low < high, start or goal is
   /// not finite, the corridor is out of range or visit is empty.
@@ -55,7 +59,7 @@ class EstimatePrefetcher {
 
   /// Sets the ellipse's bound (the best path cost, which is at least its 2D length),
   /// metres; infinity (the initial value) or NaN samples the whole bounds.
-  void setBound(double bound) { bound_.store(bound, std::memory_order_relaxed); }
+  void setBound(double bound);
   /// Sets the best path (2D vertices, metres, in order); empty: none.
   void setPath(std::vector<Eigen::Vector2d> path);
   /// Stops and joins the thread; idempotent.
@@ -86,7 +90,8 @@ class EstimatePrefetcher {
   std::atomic<double> bound_;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> visits_{0};
-  mutable std::mutex mutex_;  // guards path_ and error_
+  mutable std::mutex mutex_;  // guards path_ and error_, and wake_'s waits
+  std::condition_variable wake_;
   std::shared_ptr<const std::vector<Eigen::Vector2d>> path_;
   std::string error_;
   std::thread thread_;  // last: started once every member above is set

@@ -103,9 +103,8 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// Whether solve() runs an EstimatePrefetcher beside the search (default false): a
   /// second thread estimates the terrain lattice's nodes where the planner samples (near
   /// the best path, within twice path_bias_radius, with probability path_bias; else over
-  /// the informed ellipse of the best cost, the whole bounds before the first solution)
-  /// through the space's TerrainMotionValidator, ahead of the motion checks that ask for
-  /// them. The tree is the same with or without it, iteration for iteration (no verdict
+  /// the informed ellipse of the best cost; idle until the first solution) through the
+  /// space's TerrainMotionValidator, ahead of the motion checks that ask for them. The tree is the same with or without it, iteration for iteration (no verdict
   /// depends on a cache); only the wall time to it changes, on a second core, which the
   /// helper keeps busy while solve() runs (it does not idle once its region is estimated).
   /// Ignored, with a warning, when the motion validator is not a TerrainMotionValidator or
