@@ -101,6 +101,7 @@ TEST(EstimatePrefetcher, CorridorPointsLieWithinItsRadiusOfThePath) {
 TEST(EstimatePrefetcher, VisitsUntilStoppedAndTakesTheLatestPath) {
   auto r = region();
   r.corridor_share = 1.0;
+  r.wait_for_bound = true;  // no draw from the whole bounds, which hold the path below, before setBound
   std::atomic<int> near_path{0}, visits{0};
   const std::vector<Eigen::Vector2d> path = {{8.0, 4.0}, {9.0, 4.0}};  // outside the ellipse below
   EstimatePrefetcher prefetcher(r, 3, [&](const Eigen::Vector2d& p) {
