@@ -14,29 +14,30 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
-#include <memory>
 
 namespace pe_rrtstar::ompl_layer {
 
 /// Runs `visit(p)` on a helper thread for points p drawn as the planner draws its samples,
 /// widened to where their edges run: with probability `corridor_share`, once a best path
-/// is set, uniformly within `corridor_radius` of a point uniform along it; otherwise
-/// uniformly from the informed set, the 2D ellipse {p : |p − start| + |p − goal| <=
-/// bound} clipped to the space's bounds (metres), or the whole bounds while the bound is
-/// infinite or there is no goal point. PERRTstar's `prefetch_estimates` makes `visit` estimate the lattice node of
-/// p's cell, so that the motion checks the planner runs next find it in the estimator's
-/// cache; since no verdict depends on the cache, the planner grows the same tree with or
-/// without it, only sooner. The draws are seeded by `seed` alone and touch no shared
-/// random state (ompl::RNG's seed sequence is left as it is).
+/// is set, uniformly in the disc of `corridor_radius` around a point uniform along it;
+/// otherwise uniformly from the informed set, the 2D ellipse {p : |p − start| + |p − goal|
+/// <= bound} clipped to the space's bounds (metres), or the whole bounds while the bound
+/// is infinite or there is no goal point. PERRTstar's `prefetch_estimates` makes `visit`
+/// estimate the lattice node of p's cell, so that the motion checks the planner runs next
+/// find it in the estimator's cache; since no verdict depends on the cache, the planner
+/// grows the same tree with or without it, only sooner. The draws are seeded by `seed`
+/// alone and touch no shared random state (ompl::RNG's seed sequence is left as it is).
 ///
-/// The thread starts in the constructor and stops (joined) in stop() or the destructor;
-/// it checks for the stop after every visit. An exception thrown by `visit` ends the
-/// thread; error() then holds its message. The bound may be lowered from any thread.
+/// The thread starts in the constructor (idle until a finite bound with
+/// Region::wait_for_bound) and stops, joined, in stop() or the destructor; it checks for
+/// the stop after every visit. An exception thrown by `visit` ends the thread; error()
+/// then holds its message. setBound() and setPath() may be called from any thread.
 class EstimatePrefetcher {
  public:
   /// Where the points are drawn from (see the class).
