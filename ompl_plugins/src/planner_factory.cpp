@@ -82,9 +82,8 @@ void setDeclaredParameter(ompl::base::Planner& planner, const IniEntry& e) {
   auto& params = planner.params();
   // OMPL reads every bool but "", "0" and "false" (some spellings) as true: "2", "yes" and
   // "flase" would all switch an option on.
-  if (dynamic_cast<const ompl::base::SpecificParam<bool>*>(params.getParams().at(e.key).get()) != nullptr &&
-      e.value != "0" && e.value != "1" && e.value != "true" && e.value != "false")
-    throwEntryError(e, "not a boolean (true, false, 1 or 0) for planner '" + planner.getName() + "'");
+  if (dynamic_cast<const ompl::base::SpecificParam<bool>*>(params.getParams().at(e.key).get()) != nullptr)
+    entryBoolean(e, "planner '" + planner.getName() + "'");  // OMPL reads those four as meant
   bool accepted = false;
   try {
     accepted = params.setParam(e.key, e.value);

@@ -98,4 +98,10 @@ void throwEntryError(const IniEntry& entry, const std::string& problem) {
                    entry.value + "': " + problem);
 }
 
+bool entryBoolean(const IniEntry& entry, const std::string& whose) {
+  if (entry.value == "true" || entry.value == "1") return true;
+  if (entry.value == "false" || entry.value == "0") return false;
+  throwEntryError(entry, "not a boolean (true, false, 1 or 0)" + (whose.empty() ? "" : " for " + whose));
+}
+
 }  // namespace pe_rrtstar

@@ -34,12 +34,6 @@ double nonNegative(const IniEntry& e) {
   return v;
 }
 
-bool boolean(const IniEntry& e) {
-  if (e.value == "true" || e.value == "1") return true;
-  if (e.value == "false" || e.value == "0") return false;
-  throwEntryError(e, "not a boolean (true, false, 1 or 0)");
-}
-
 std::uint64_t count(const IniEntry& e) {
   const double v = number(e);
   if (v < 0.0 || v != std::floor(v) || v > 1e15) throwEntryError(e, "not a non-negative integer");
@@ -81,7 +75,7 @@ void readProblem(PlanConfig& c) {
       p.start_escape = nonNegative(*e);
       if (p.start_escape > 1.0) throwEntryError(*e, "must be <= 1 m (a move under the robot)");
     }
-    else if (k == "terrain_lattice") p.terrain_lattice = boolean(*e);
+    else if (k == "terrain_lattice") p.terrain_lattice = entryBoolean(*e);
     else if (k == "bounds.low.x") low.x() = number(*e);
     else if (k == "bounds.low.y") low.y() = number(*e);
     else if (k == "bounds.high.x") high.x() = number(*e);
@@ -120,7 +114,7 @@ void readRobot(PlanConfig& c) {
     else if (e->key == "width") c.robot.width = positive(*e);
     else if (e->key == "height") c.robot.height = positive(*e);
     else if (e->key == "padding") c.robot.padding = nonNegative(*e);
-    else if (e->key == "rise_across") c.robot.rise_across = boolean(*e);
+    else if (e->key == "rise_across") c.robot.rise_across = entryBoolean(*e);
     else if (e->key == "flank_reach") c.robot.flank_reach = nonNegative(*e);
     else if (e->key == "flank_height") c.robot.flank_height = nonNegative(*e);
     else throwEntryError(*e, "unknown key in [robot] (length, width, height, padding, rise_across, flank_reach, flank_height)");

@@ -54,4 +54,9 @@ class IniFile {
 /// Throws InputError "<origin>: <section>.<key> = '<value>': <problem>".
 [[noreturn]] void throwEntryError(const IniEntry& entry, const std::string& problem);
 
+/// The entry's value as a boolean: true, false, 1 or 0, nothing else.
+/// \throws InputError naming the entry (throwEntryError) for any other value, and `whose`
+/// it is when given ("... for planner 'PERRTstar'").
+bool entryBoolean(const IniEntry& entry, const std::string& whose = "");
+
 }  // namespace pe_rrtstar
