@@ -215,12 +215,16 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
   return true;
 }
 
-bool PERRTstar::sampleNearBestPath(ompl::base::State* state) {
+const std::vector<Eigen::Vector2d>& PERRTstar::bestPath() {
   if (best_path_.empty())
     for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) best_path_.push_back(positionOf(m->state));
+  return best_path_;
+}
+
+bool PERRTstar::sampleNearBestPath(ompl::base::State* state) {
   std::vector<double> offset(2);
   rng_.uniformInBall(path_bias_radius_, offset);
-  setXY(state, pointAlongPolyline(best_path_, rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
+  setXY(state, pointAlongPolyline(bestPath(), rng_.uniform01()) + Eigen::Vector2d(offset[0], offset[1]));
   return si_->satisfiesBounds(state);
 }
 
@@ -292,13 +296,11 @@ std::unique_ptr<EstimatePrefetcher> PERRTstar::makePrefetcher() const {
                                               [validator](const Eigen::Vector2d& p) { validator->prefetchCell(p); });
 }
 
-void PERRTstar::publishBest(EstimatePrefetcher& prefetcher, double& published) const {
+void PERRTstar::publishBest(EstimatePrefetcher& prefetcher, double& published) {
   if (bestCost_.value() == published) return;
   published = bestCost_.value();
   prefetcher.setBound(published);
-  std::vector<Eigen::Vector2d> path;
-  for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) path.push_back(positionOf(m->state));
-  prefetcher.setPath(std::move(path));
+  prefetcher.setPath(bestPath());
 }
 
 void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch) {

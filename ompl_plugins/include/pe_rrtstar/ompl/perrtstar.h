@@ -169,7 +169,9 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// The prefetcher of setPrefetchEstimates for this solve(), or null.
   std::unique_ptr<EstimatePrefetcher> makePrefetcher() const;
   /// Hands the prefetcher the best cost and path when the cost differs from `published`.
-  void publishBest(EstimatePrefetcher& prefetcher, double& published) const;
+  void publishBest(EstimatePrefetcher& prefetcher, double& published);
+  /// The best path's vertices (goal first), from bestGoalMotion_ (empty if none).
+  const std::vector<Eigen::Vector2d>& bestPath();
   bool allocateSamplers();
   bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
   void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
@@ -199,8 +201,8 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   double path_bias_radius_ = kDefaultPathBiasRadius;
   bool prefetch_estimates_ = false;
   std::atomic<std::size_t> pruned_nodes_{0};
-  /// The best path's vertices (goal first) for sampleNearBestPath; emptied whenever the
-  /// best goal motion or its cost changes, which is whenever the path can have changed.
+  /// bestPath()'s vertices, built on first use; emptied whenever the best goal motion or its cost
+  /// changes, which is whenever the path can have changed.
   std::vector<Eigen::Vector2d> best_path_;
   /// opt_ when it is a TraversabilityObjective (set by setup()), else null.
   std::shared_ptr<const TraversabilityObjective> traversability_;
