@@ -164,8 +164,7 @@ Eigen::Vector2d TerrainMotionValidator::cellCoordinates(const Eigen::Vector2d& p
 void TerrainMotionValidator::prefetchCell(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d u = cellCoordinates(p);
   if (!(u.array().abs() < kMaxCells).all()) return;  // also NaN
-  const Eigen::Vector2d node = nodeAt({static_cast<std::int64_t>(std::floor(u.x())),
-                                       static_cast<std::int64_t>(std::floor(u.y()))});
+  const Eigen::Vector2d node = nodeAt(cellIndex(u));
   // As SegmentChecks::firstFailure asks: the node's estimate, then its rigid points.
   const TerrainEstimate e = checker_->estimator()->estimate(node.x(), node.y());
   if (e.traversable()) checker_->prefetchRigidPoints(e, reach());
@@ -184,10 +183,8 @@ std::vector<TerrainMotionValidator::LatticeCell> TerrainMotionValidator::cellsCr
     throw InputError("terrain motion validator: the segment (" + std::to_string(a.x()) + ", " + std::to_string(a.y()) +
                      ") to (" + std::to_string(b.x()) + ", " + std::to_string(b.y()) +
                      ") is not finite or crosses too many lattice cells");
-  std::array<std::int64_t, 2> cell = {static_cast<std::int64_t>(std::floor(ua.x())),
-                                      static_cast<std::int64_t>(std::floor(ua.y()))};
-  const std::int64_t last[2] = {static_cast<std::int64_t>(std::floor(ub.x())),
-                                static_cast<std::int64_t>(std::floor(ub.y()))};
+  std::array<std::int64_t, 2> cell = cellIndex(ua);
+  const std::array<std::int64_t, 2> last = cellIndex(ub);
   const Eigen::Vector2d du = ub - ua;
   std::int64_t step[2];
   double next[2], delta[2];

@@ -83,6 +83,10 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   /// p (metres) in lattice cell units, LatticeTerrainEstimator::cellCoordinate per axis:
   /// its integer part is the cell's index.
   Eigen::Vector2d cellCoordinates(const Eigen::Vector2d& p) const;
+  /// The index of the cell at cell coordinates u (their integer parts). \pre |u| < kMaxCells.
+  static std::array<std::int64_t, 2> cellIndex(const Eigen::Vector2d& u) {
+    return {static_cast<std::int64_t>(std::floor(u.x())), static_cast<std::int64_t>(std::floor(u.y()))};
+  }
   /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.
   double reach() const { return resolution_; }
   /// The node of lattice index (i, j), metres.
