@@ -10,8 +10,9 @@
 #    does, a segment's end where it is and the node of every cell of the lattice of side
 #    sqrt(2) plane_radius that it crosses.
 # Counts, without failing (issue 6's safety, reported for the record):
-#  - runs with no exact path within TIME_LIMIT (listed NOT EXACT, or NO PATH when the
-#    planner wrote no report), and exact runs planned from an escaped start (START ESCAPE:
+#  - runs with no exact path within TIME_LIMIT (listed NOT EXACT with how many points of the
+#    goal region pass the checks at the end, report.json's goal_region: none means the
+#    region is closed to every path; or NO PATH when the planner wrote no report), and exact runs planned from an escaped start (START ESCAPE:
 #    the start failed the checks, [problem] start_escape);
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
@@ -60,7 +61,9 @@ for ((i = 0; i < runs; ++i)); do
 import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
 if not r["exact"]:
-    print("not-exact"); sys.exit()
+    g = r.get("goal_region") or {}
+    print("not-exact: %s of %s goal-region points pass%s" % (g.get("passing"), g.get("points"),
+          "; the goal " + g["goal_problem"] if g.get("goal_problem") else "")); sys.exit()
 if not r["path_valid"]:
     print("invalid: fails the space's check() with the obstacles the planner found"); sys.exit()
 c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
@@ -108,7 +111,7 @@ print("check-escaped" if escaped else "check")
 PY
 )
   case "$verdict" in
-    not-exact) echo "NOT EXACT: $p seed $seed"; failed=$((failed + 1)); continue ;;
+    not-exact*) echo "NOT EXACT: $p seed $seed (${verdict#not-exact: })"; failed=$((failed + 1)); continue ;;
     check) ;;
     check-escaped) echo "START ESCAPE: $p seed $seed"; escapes=$((escapes + 1)) ;;
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;

@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 namespace po = boost::program_options;
@@ -107,6 +108,18 @@ std::vector<Eigen::Vector2d> solutionWaypoints(const PlanningProblem& p) {
 bool solutionPassesCheck(const PlanningProblem& p) {
   const auto path = p.pdef->getSolutionPath();
   return path && path->check();
+}
+
+// The goal region's part of the message for a run without an exact path.
+std::string goalRegionText(const pe_rrtstar::ompl_layer::GoalRegionCheck& g, double threshold) {
+  const std::string goal = g.goal_problem.empty() ? "the goal passes the checks" : "the goal " + g.goal_problem;
+  const std::string tried =
+      " points tried within the goal threshold (" + pe_rrtstar::formatShortest(threshold) + " m) pass";
+  if (g.passing == 0)
+    return goal + ", and none of the " + std::to_string(g.points) + tried +
+           " the checks: with the obstacles found, no path can end in the goal region";
+  return goal + "; " + std::to_string(g.passing) + " of the " + std::to_string(g.points) + tried +
+         ", and the planner reached none of them (a longer planner.time_limit may)";
 }
 
 double length3d(const std::vector<pe_rrtstar::TerrainEstimate>& e) {
@@ -215,6 +228,16 @@ int runPlan(const std::vector<std::string>& args) {
                               {"to", {{"x", escape->to.x()}, {"y", escape->to.y()}}},
                               {"distance", (escape->to - escape->from).norm()},
                               {"reason", escape->reason}};
+  // Why there is no exact path, as far as the goal region tells: closed to every path, or
+  // open but not reached.
+  std::optional<pe_rrtstar::ompl_layer::GoalRegionCheck> goal_region;
+  report["goal_region"] = nullptr;
+  if (!exact) {
+    goal_region = pe_rrtstar::ompl_layer::checkGoalRegion(*problem.pdef);
+    report["goal_region"] = {{"points", goal_region->points},
+                             {"passing", goal_region->passing},
+                             {"goal_problem", goal_region->goal_problem}};
+  }
   report["path_length"] = length3d(path);
   report["path_cost"] = std::isfinite(cost) ? nlohmann::json(cost) : nlohmann::json(nullptr);
   report["planning_time_s"] = stats.planning_time_s;
@@ -261,7 +284,8 @@ int runPlan(const std::vector<std::string>& args) {
     std::cerr << "perrt plan: warning: the exact path fails the space's check() against the " << problem.obstacles->size()
               << " obstacles found\n";
   if (!exact) {
-    std::cerr << "perrt plan: no exact path to the goal within " << config.planner.time_limit << " s\n";
+    std::cerr << "perrt plan: no exact path to the goal within " << config.planner.time_limit << " s; "
+              << goalRegionText(*goal_region, config.problem.threshold) << "\n";
     return kInputError;
   }
   return kOk;

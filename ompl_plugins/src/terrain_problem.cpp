@@ -17,6 +17,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace pe_rrtstar::ompl_layer {
@@ -74,16 +75,19 @@ std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& est
   return "";
 }
 
-// What keeps every planner from leaving `p` ("" if nothing): its terrain, the state check
-// and the motion check of the state's own lattice cell, which every motion out of it
-// crosses first (a zero-length motion checks just that cell: its node's terrain and the
-// rises beside it). The state check also rejects a point outside the bounds; for the input
-// start plannedStart() has ruled that out, so there, with no obstacle found yet, it fails
-// only on the body.
-std::string startProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
-                         const TerrainEstimator& estimator) {
+// What keeps a path from starting or ending at `p` ("" if nothing): its terrain, the
+// inflation disc of an obstacle found so far (none before planning), the state check and
+// the motion check of the state's own lattice cell, which every motion out of it crosses
+// first (a zero-length motion checks just that cell: its node's terrain and the rises
+// beside it). The state check also rejects a point outside the bounds; for the input start
+// plannedStart() has ruled that out, so there it fails only on the body.
+std::string endpointProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
+                            const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   const std::string terrain = terrainProblem(p, estimator);
   if (!terrain.empty()) return terrain;
+  if (obstacles.inInflation(p.x(), p.y()))
+    return "lies within inflation_radius = " + formatShortest(obstacles.inflationRadius()) +
+           " m of an obstacle the planner found";
   ompl::base::ScopedState<> s(si.getStateSpace());
   s[0] = p.x();
   s[1] = p.y();
@@ -92,12 +96,12 @@ std::string startProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInform
   return "";
 }
 
-// The nearest point within `radius` of `start` that startProblem() passes, searched on
-// rings at most 5 cm apart (radius / ring count exactly), each walked every 5 cm of arc
-// or less from angle 0 counter-clockwise; none when no such point exists.
-std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, double radius,
-                                                  const ompl::base::SpaceInformation& si,
-                                                  const TerrainEstimator& estimator) {
+// Calls visit(p) for the points of rings about `centre` at most 5 cm apart out to
+// `radius` (radius / ring count exactly), each walked every 5 cm of arc or less from angle
+// 0 counter-clockwise, nearest ring first; stops where visit returns true. The centre
+// itself is not visited.
+template <class Visit>
+void forEachRingPoint(const Eigen::Vector2d& centre, double radius, const Visit& visit) {
   constexpr double kStep = 0.05;  // m
   const int rings = static_cast<int>(std::ceil(radius / kStep - 1e-9));
   for (int k = 1; k <= rings; ++k) {
@@ -105,25 +109,37 @@ std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, 
     const int around = std::max(6, static_cast<int>(std::ceil(2.0 * kPi * r / kStep)));
     for (int j = 0; j < around; ++j) {
       const double a = 2.0 * kPi * j / around;
-      const Eigen::Vector2d p = start + r * Eigen::Vector2d(std::cos(a), std::sin(a));
-      if (startProblem(p, si, estimator).empty()) return p;
+      if (visit(Eigen::Vector2d(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a))))) return;
     }
   }
-  return std::nullopt;
 }
 
-// The start the planners plan from: `in.start` when startProblem() passes it; else, with
+// The nearest point within `radius` of `start` that endpointProblem() passes, on the
+// rings of forEachRingPoint; none when no such point exists.
+std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, double radius,
+                                                  const ompl::base::SpaceInformation& si,
+                                                  const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
+  std::optional<Eigen::Vector2d> found;
+  forEachRingPoint(start, radius, [&](const Eigen::Vector2d& p) {
+    if (endpointProblem(p, si, estimator, obstacles).empty()) found = p;
+    return found.has_value();
+  });
+  return found;
+}
+
+// The start the planners plan from: `in.start` when endpointProblem() passes it; else, with
 // in.start_escape > 0, the nearest point within it that passes (recorded in `escape`);
 // else an InputError naming the problem, unless !in.check_endpoint_terrain: then the
 // planner gets the start as it is.
 Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
-                             const TerrainEstimator& estimator, std::optional<StartEscape>& escape) {
+                             const TerrainEstimator& estimator, const ObstacleSet& obstacles,
+                             std::optional<StartEscape>& escape) {
   const std::string where = in.origin + ": the start " + point(in.start);
   checkInBounds(where, in.start, in);
-  const std::string problem = startProblem(in.start, si, estimator);
+  const std::string problem = endpointProblem(in.start, si, estimator, obstacles);
   if (problem.empty()) return in.start;
   if (in.start_escape > 0.0) {
-    if (const auto to = nearestUsableStart(in.start, in.start_escape, si, estimator)) {
+    if (const auto to = nearestUsableStart(in.start, in.start_escape, si, estimator, obstacles)) {
       escape = StartEscape{in.start, *to, problem};
       return *to;
     }
@@ -172,7 +188,7 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   const std::shared_ptr<const TerrainEstimator> estimator = problemEstimator(in);
   installTerrainChecking(p.si, estimator, p.obstacles, in.body, in.map, in.motion_resolution);
   p.si->setup();
-  const Eigen::Vector2d from = plannedStart(in, *p.si, *estimator, p.start_escape);
+  const Eigen::Vector2d from = plannedStart(in, *p.si, *estimator, *p.obstacles, p.start_escape);
   checkGoal(in, *estimator);
   p.objective = std::make_shared<TraversabilityObjective>(p.si, estimator);
   p.pdef = makeDefinition(in, from, p.si, p.objective);
@@ -182,6 +198,29 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   p.planner_context.prev_map.body = in.body;
   p.planner_context.prev_map.motion_resolution = in.motion_resolution;
   return p;
+}
+
+GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
+  const ompl::base::SpaceInformationPtr& si = pdef.getSpaceInformation();
+  const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si->getStateValidityChecker());
+  const auto* goal = dynamic_cast<const ompl::base::GoalState*>(pdef.getGoal().get());
+  if (!checker || !checker->obstacles() || !goal)
+    throw std::invalid_argument("checkGoalRegion: needs a GoalState over a space checked by a TerrainValidityChecker "
+                                "with an obstacle set (makeTerrainProblem's problem)");
+  const Eigen::Vector2d centre = positionOf(goal->getState());
+  GoalRegionCheck check;
+  const auto tally = [&](const Eigen::Vector2d& p) {
+    const std::string problem = endpointProblem(p, *si, *checker->estimator(), *checker->obstacles());
+    ++check.points;
+    check.passing += problem.empty() ? 1 : 0;
+    return problem;
+  };
+  check.goal_problem = tally(centre);
+  forEachRingPoint(centre, goal->getThreshold(), [&](const Eigen::Vector2d& p) {
+    tally(p);
+    return false;
+  });
+  return check;
 }
 
 RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& parameters) {

@@ -41,6 +41,7 @@ TEST_F(PerrtPlan, WritesPathReportPictureAndPly) {
   EXPECT_TRUE(report["solved"].get<bool>());
   EXPECT_TRUE(report["exact"].get<bool>());
   EXPECT_TRUE(report["path_valid"].get<bool>());  // the space's check(), with the obstacles found
+  EXPECT_TRUE(report["goal_region"].is_null());    // examined only without an exact path
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   for (const char* key : {"path_length", "path_cost", "planning_time_s", "time_to_first_solution_s", "iterations",
                           "tree_size", "obstacles_found", "pruned_nodes"})
@@ -49,6 +50,26 @@ TEST_F(PerrtPlan, WritesPathReportPictureAndPly) {
   ASSERT_GE(report["path"].size(), 2u);
   EXPECT_TRUE(report["path"][0].contains("tau"));
   EXPECT_NE(r.out.find("| PERRTstar | yes | yes |"), std::string::npos) << r.out;
+}
+
+// A run that ends without an exact path says what the goal region tells of why: here it is
+// open (flat grass) and out of reach (steps of 2 mm cannot cover the 11 m in 0.1 s).
+TEST_F(PerrtPlan, ARunWithoutAnExactPathReportsTheGoalRegion) {
+  const std::string o = out("short");
+  const auto r = perrt("plan " + cfg() + " --quiet --set planner.range=0.002 --set planner.time_limit=0.1" +
+                       " --set 'output.dir=" + o + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("perrt plan: no exact path to the goal within 0.1 s; the goal passes the checks; 136 of the "
+                       "136 points tried within the goal threshold (0.3 m) pass, and the planner reached none"),
+            std::string::npos)
+      << r.err;
+  std::ifstream in(o + "/report.json");
+  const auto report = nlohmann::json::parse(in);
+  EXPECT_FALSE(report["exact"].get<bool>());
+  ASSERT_TRUE(report["goal_region"].is_object()) << report.dump(1);
+  EXPECT_EQ(report["goal_region"]["points"].get<int>(), 136);
+  EXPECT_EQ(report["goal_region"]["passing"].get<int>(), 136);
+  EXPECT_EQ(report["goal_region"]["goal_problem"].get<std::string>(), "");
 }
 
 TEST_F(PerrtPlan, BadProblemsAreClearErrors) {

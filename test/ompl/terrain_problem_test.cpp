@@ -21,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -184,6 +185,49 @@ TEST(TerrainProblem, AStartThatFailsTheChecksEscapesToTheNearestPointThatPasses)
     expectError(in, {"start_escape must lie in [0, 1] m"});
   }
   EXPECT_EQ(TerrainProblemInputs{}.start_escape, ProblemConfig{}.start_escape);  // perrt's default
+}
+
+// The goal region after a run: its centre and rings 5 cm apart out to the threshold, each
+// point tried as a start is, the obstacles found so far among the checks.
+TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
+  auto in = inputsOn(test::wallTerrain());
+  // Rings at 0.05 ... 0.3 m with ceil(2 pi r / 0.05 m) points each (7, 13, 19, 26, 32, 38),
+  // and the centre.
+  constexpr std::size_t kPointsWithin30cm = 136;
+  auto open = ompl_layer::checkGoalRegion(*makeTerrainProblem(in).pdef);  // (9, 5.5): level, no obstacle
+  EXPECT_EQ(open.points, kPointsWithin30cm);
+  EXPECT_EQ(open.passing, open.points);
+  EXPECT_EQ(open.goal_problem, "");
+
+  in.goal = {5.0, 4.45};  // 0.15 m beyond the edge of the wall's last disc (centre (5, 4), radius 0.3)
+  const auto p = makeTerrainProblem(in);
+  const auto part = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(part.points, kPointsWithin30cm);
+  EXPECT_EQ(part.goal_problem, "");
+  EXPECT_GT(part.passing, 0u);
+  EXPECT_LT(part.passing, part.points);  // the ring points on the disc fail
+  const Eigen::Vector2d on_disc(5.0, 4.2);  // tried: ring 5 (0.25 m), at 270 degrees
+  EXPECT_TRUE(in.estimator->estimate(on_disc.x(), on_disc.y()).obstacle);
+
+  p.obstacles->add(5.0, 4.45);  // as a planner finds one there
+  const auto found = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(found.goal_problem, "lies within inflation_radius = 0.25 m of an obstacle the planner found");
+  EXPECT_LT(found.passing, part.passing);  // the points within 0.25 m of it fail too
+  EXPECT_GT(found.passing, 0u);            // not those of the outer ring above the wall
+
+  in.threshold = 0.2;  // the region inside that obstacle's inflation disc
+  const auto closed_problem = makeTerrainProblem(in);
+  closed_problem.obstacles->add(5.0, 4.45);
+  const auto closed = ompl_layer::checkGoalRegion(*closed_problem.pdef);
+  EXPECT_EQ(closed.points, 1u + 7u + 13u + 19u + 26u);
+  EXPECT_EQ(closed.passing, 0u);
+
+  // Not a terrain problem's definition: no terrain checker to ask.
+  const auto si = std::make_shared<ompl::base::SpaceInformation>(p.si->getStateSpace());
+  si->setup();
+  auto plain = std::make_shared<ompl::base::ProblemDefinition>(si);
+  plain->setGoalState(p.pdef->getGoal()->as<ompl::base::GoalState>()->getState(), 0.3);
+  EXPECT_THROW(ompl_layer::checkGoalRegion(*plain), std::invalid_argument);
 }
 
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {

@@ -13,6 +13,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,6 +94,25 @@ struct TerrainProblem {
 ///         check_endpoint_terrain: a planner would silently find nothing);
 ///         installTerrainChecking's errors for invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
+
+/// What the checks leave of a problem's goal region: its centre and the points of rings at
+/// most 5 cm apart out to the goal threshold, each walked every 5 cm of arc or less, tried
+/// as a start is (terrain, the inflation discs of the obstacles found so far, the state
+/// check, the motion check of its own lattice cell).
+struct GoalRegionCheck {
+  std::size_t points = 0;   ///< Points tried, the centre among them.
+  std::size_t passing = 0;  ///< Of them, those a path could end at.
+  std::string goal_problem;  ///< What the centre fails, e.g. "is on an obstacle"; "" if nothing.
+};
+
+/// Tries the goal region of `pdef` (makeTerrainProblem's: a GoalState over a space checked
+/// by a TerrainValidityChecker) against the checks as they stand now. After a run without
+/// an exact path, no passing point means the region is closed to every path as the planner
+/// now sees it (the goal inside a bush, say); some means the planner did not reach them in
+/// time. Estimates each point, so it costs about a cold estimate a point (about 100 points
+/// at the default 0.3 m threshold).
+/// \throws std::invalid_argument for a definition not of that kind.
+GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef);
 
 /// The body options of a [robot] section: its box and padding, with the estimator's h_crit
 /// as the rigid-point height (the two must agree: vegetation lower than h_crit is neither
