@@ -96,17 +96,16 @@ std::string endpointProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInf
   return "";
 }
 
-// Calls visit(p) for the points of rings about `centre` at most 5 cm apart out to
-// `radius` (radius / ring count exactly), each walked every 5 cm of arc or less from angle
-// 0 counter-clockwise, nearest ring first; stops where visit returns true. The centre
-// itself is not visited.
+// Calls visit(p) for the points of rings about `centre` at most `step` apart out to
+// `radius` (radius / ring count exactly), each walked every `step` of arc or less from
+// angle 0 counter-clockwise, nearest ring first; stops where visit returns true. The
+// centre itself is not visited.
 template <class Visit>
-void forEachRingPoint(const Eigen::Vector2d& centre, double radius, const Visit& visit) {
-  constexpr double kStep = 0.05;  // m
-  const int rings = static_cast<int>(std::ceil(radius / kStep - 1e-9));
+void forEachRingPoint(const Eigen::Vector2d& centre, double radius, double step, const Visit& visit) {
+  const int rings = static_cast<int>(std::ceil(radius / step - 1e-9));
   for (int k = 1; k <= rings; ++k) {
     const double r = radius * k / rings;
-    const int around = std::max(6, static_cast<int>(std::ceil(2.0 * kPi * r / kStep)));
+    const int around = std::max(6, static_cast<int>(std::ceil(2.0 * kPi * r / step)));
     for (int j = 0; j < around; ++j) {
       const double a = 2.0 * kPi * j / around;
       if (visit(Eigen::Vector2d(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a))))) return;
@@ -114,13 +113,14 @@ void forEachRingPoint(const Eigen::Vector2d& centre, double radius, const Visit&
   }
 }
 
-// The nearest point within `radius` of `start` that endpointProblem() passes, on the
-// rings of forEachRingPoint; none when no such point exists.
+// The nearest point within `radius` of `start` that endpointProblem() passes, on rings
+// 5 cm apart (forEachRingPoint); none when no such point exists.
 std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, double radius,
                                                   const ompl::base::SpaceInformation& si,
                                                   const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   std::optional<Eigen::Vector2d> found;
-  forEachRingPoint(start, radius, [&](const Eigen::Vector2d& p) {
+  constexpr double kStep = 0.05;  // m
+  forEachRingPoint(start, radius, kStep, [&](const Eigen::Vector2d& p) {
     if (endpointProblem(p, si, estimator, obstacles).empty()) found = p;
     return found.has_value();
   });
@@ -216,7 +216,9 @@ GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
     return problem;
   };
   check.goal_problem = tally(centre);
-  forEachRingPoint(centre, goal->getThreshold(), [&](const Eigen::Vector2d& p) {
+  // 5 cm apart, or ten rings in a wider region: about 350 points at most.
+  const double radius = goal->getThreshold(), step = std::max(0.05, radius / 10.0);
+  forEachRingPoint(centre, radius, step, [&](const Eigen::Vector2d& p) {
     tally(p);
     return false;
   });

@@ -222,6 +222,13 @@ TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
   EXPECT_EQ(closed.points, 1u + 7u + 13u + 19u + 26u);
   EXPECT_EQ(closed.passing, 0u);
 
+  // A wide region is tried on ten rings, not every 5 cm: 1 + sum of ceil(2 pi k) for k = 1..10.
+  in = inputsOn(test::wallTerrain());
+  in.threshold = 4.0;
+  std::size_t ten_rings = 1;
+  for (int k = 1; k <= 10; ++k) ten_rings += static_cast<std::size_t>(std::ceil(2.0 * kPi * k));
+  EXPECT_EQ(ompl_layer::checkGoalRegion(*makeTerrainProblem(in).pdef).points, ten_rings);
+
   // Not a terrain problem's definition: no terrain checker to ask.
   const auto si = std::make_shared<ompl::base::SpaceInformation>(p.si->getStateSpace());
   si->setup();

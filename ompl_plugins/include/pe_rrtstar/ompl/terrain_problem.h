@@ -95,10 +95,11 @@ struct TerrainProblem {
 ///         installTerrainChecking's errors for invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
 
-/// What the checks leave of a problem's goal region: its centre and the points of rings at
-/// most 5 cm apart out to the goal threshold, each walked every 5 cm of arc or less, tried
-/// as a start is (terrain, the inflation discs of the obstacles found so far, the state
-/// check, the motion check of its own lattice cell).
+/// What the checks leave of a problem's goal region: its centre and the points of rings
+/// out to the goal threshold, each walked at the rings' spacing or less (5 cm, or a tenth
+/// of a threshold above 0.5 m: 136 points at 0.3 m, at most about 350), tried as a start
+/// is (terrain, the inflation discs of the obstacles found so far, the state check, the
+/// motion check of its own lattice cell).
 struct GoalRegionCheck {
   std::size_t points = 0;   ///< Points tried, the centre among them.
   std::size_t passing = 0;  ///< Of them, those a path could end at.
@@ -109,8 +110,7 @@ struct GoalRegionCheck {
 /// by a TerrainValidityChecker) against the checks as they stand now. After a run without
 /// an exact path, no passing point means the region is closed to every path as the planner
 /// now sees it (the goal inside a bush, say); some means the planner did not reach them in
-/// time. Estimates each point, so it costs about a cold estimate a point (about 100 points
-/// at the default 0.3 m threshold).
+/// time. Estimates each point: about a cold estimate and a body check a point.
 /// \throws std::invalid_argument for a definition not of that kind.
 GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef);
 
