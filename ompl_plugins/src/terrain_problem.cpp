@@ -113,14 +113,17 @@ void forEachRingPoint(const Eigen::Vector2d& centre, double radius, double step,
   }
 }
 
-// The nearest point within `radius` of `start` that endpointProblem() passes, on rings
-// 5 cm apart (forEachRingPoint); none when no such point exists.
-std::optional<Eigen::Vector2d> nearestUsableStart(const Eigen::Vector2d& start, double radius,
-                                                  const ompl::base::SpaceInformation& si,
-                                                  const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
+// The ring spacing of a goal region's points: 5 cm, or ten rings beyond a 0.5 m threshold
+// (about 350 points at most).
+double goalRingStep(double threshold) { return std::max(0.05, threshold / 10.0); }
+
+// The nearest point within `radius` of `centre` that endpointProblem() passes, on rings
+// `step` apart (forEachRingPoint); none when no such point exists.
+std::optional<Eigen::Vector2d> nearestPassingPoint(const Eigen::Vector2d& centre, double radius, double step,
+                                                   const ompl::base::SpaceInformation& si,
+                                                   const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   std::optional<Eigen::Vector2d> found;
-  constexpr double kStep = 0.05;  // m
-  forEachRingPoint(start, radius, kStep, [&](const Eigen::Vector2d& p) {
+  forEachRingPoint(centre, radius, step, [&](const Eigen::Vector2d& p) {
     if (endpointProblem(p, si, estimator, obstacles).empty()) found = p;
     return found.has_value();
   });
@@ -139,7 +142,8 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
   const std::string problem = endpointProblem(in.start, si, estimator, obstacles);
   if (problem.empty()) return in.start;
   if (in.start_escape > 0.0) {
-    if (const auto to = nearestUsableStart(in.start, in.start_escape, si, estimator, obstacles)) {
+    constexpr double kStep = 0.05;  // m
+    if (const auto to = nearestPassingPoint(in.start, in.start_escape, kStep, si, estimator, obstacles)) {
       escape = StartEscape{in.start, *to, problem};
       return *to;
     }
@@ -152,12 +156,22 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
                    " m of it passes the checks");
 }
 
-void checkGoal(const TerrainProblemInputs& in, const TerrainEstimator& estimator) {
+// The goal must have terrain to stand on, and some point of its region must pass what a
+// path's end must: the goal itself may fail (the padded body over a bush's edge) while a
+// path ends beside it.
+void checkGoal(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
+               const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   const std::string where = in.origin + ": the goal " + point(in.goal);
   checkInBounds(where, in.goal, in);
   if (!in.check_endpoint_terrain) return;
   const std::string terrain = terrainProblem(in.goal, estimator);
   if (!terrain.empty()) throw InputError(where + latticeNote(in.goal, estimator) + " " + terrain);
+  const std::string problem = endpointProblem(in.goal, si, estimator, obstacles);
+  if (problem.empty() ||
+      nearestPassingPoint(in.goal, in.threshold, goalRingStep(in.threshold), si, estimator, obstacles))
+    return;
+  throw InputError(where + " " + problem + ", and no point tried within the goal threshold (" +
+                   formatShortest(in.threshold) + " m) of it passes the checks: no path can end there");
 }
 
 ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in, const Eigen::Vector2d& from,
@@ -189,7 +203,7 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   installTerrainChecking(p.si, estimator, p.obstacles, in.body, in.map, in.motion_resolution);
   p.si->setup();
   const Eigen::Vector2d from = plannedStart(in, *p.si, *estimator, *p.obstacles, p.start_escape);
-  checkGoal(in, *estimator);
+  checkGoal(in, *p.si, *estimator, *p.obstacles);
   p.objective = std::make_shared<TraversabilityObjective>(p.si, estimator);
   p.pdef = makeDefinition(in, from, p.si, p.objective);
   p.planner_context.estimator = estimator;
@@ -216,9 +230,7 @@ GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
     return problem;
   };
   check.goal_problem = tally(centre);
-  // 5 cm apart, or ten rings in a wider region: about 350 points at most.
-  const double radius = goal->getThreshold(), step = std::max(0.05, radius / 10.0);
-  forEachRingPoint(centre, radius, step, [&](const Eigen::Vector2d& p) {
+  forEachRingPoint(centre, goal->getThreshold(), goalRingStep(goal->getThreshold()), [&](const Eigen::Vector2d& p) {
     tally(p);
     return false;
   });

@@ -105,7 +105,8 @@ TEST_F(PerrtPlan, RunsEveryBaselineByName) {
 // The robot stands beside a tree, its padded body over the trunk at some headings: the
 // start fails the state check. With problem.start_escape (default 0.3 m) perrt plans from
 // the nearest point that passes and the path begins with the move there; with 0 the start
-// is an error that names the check. A garden scene: its trees, 0.2 m from each trunk, until
+// is an error that names the check. As a goal with a 5 cm threshold the point is an error
+// too. A garden scene: its trees, 0.2 m from each trunk, until
 // one gives that start (the scene is seeded; generator changes may pick another tree).
 TEST(PerrtPlanStartEscape, AStartBesideATreeIsLeftByTheNearestPointThatPasses) {
   test::TempDir dir;
@@ -129,6 +130,18 @@ TEST(PerrtPlanStartEscape, AStartBesideATreeIsLeftByTheNearestPointThatPasses) {
     break;
   }
   ASSERT_FALSE(start.empty()) << "no tree in the scene";
+  // The same point as a goal: a path may end anywhere within the threshold, so it is an
+  // error only when no point within it passes either (5 cm there; 0.3 m reaches past).
+  const std::string goal = " --set problem.goal.x=" + std::to_string(x) + " --set problem.goal.y=" + std::to_string(y);
+  const auto closed = perrt("plan " + cfg + goal + " --quiet --set problem.threshold=0.05 --set 'output.dir=" +
+                            dir.path("closed") + "'");
+  EXPECT_EQ(closed.exit_code, 1);
+  EXPECT_NE(closed.err.find("the goal ("), std::string::npos) << closed.err;
+  EXPECT_NE(closed.err.find(") fails the state check (the robot body meets a rigid map point at some heading), and "
+                            "no point tried within the goal threshold (0.05 m) of it passes the checks"),
+            std::string::npos)
+      << closed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path("closed")));
   const std::string o = dir.path("escape");
   const auto r = perrt("plan " + cfg + start + " --quiet --set planner.time_limit=1 --set 'output.dir=" + o + "'");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;

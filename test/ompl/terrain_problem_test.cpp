@@ -237,6 +237,33 @@ TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
   EXPECT_THROW(ompl_layer::checkGoalRegion(*plain), std::invalid_argument);
 }
 
+// A goal on the edge of a 0.5 m step: its own lattice cell's motion check fails (the rise),
+// and so does every point within a 5 cm threshold: no path can end there, an InputError
+// that names the check. The default 0.3 m threshold reaches the level ground beside it,
+// where a path may end, and a planner gets there.
+TEST(TerrainProblem, AGoalRegionWithNoPointThatPassesIsAnError) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto step = std::make_shared<test::AnalyticTerrain>();
+  step->terrace_x = 5.0;
+  step->terrace_height = 0.5;
+  auto in = inputsOn(step);
+  in.goal = {5.0, 3.0};
+  in.threshold = 0.05;
+  expectError(in, {"the goal (5, 3) fails the motion check of its own terrain lattice cell, and no point tried "
+                   "within the goal threshold (0.05 m) of it passes the checks: no path can end there"});
+  in.check_endpoint_terrain = false;  // left to the planner
+  EXPECT_EQ(errorOf(in), "");
+
+  in.check_endpoint_terrain = true;
+  in.threshold = 0.3;
+  const auto p = makeTerrainProblem(in);
+  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(region.goal_problem, "fails the motion check of its own terrain lattice cell");
+  EXPECT_GT(region.passing, 0u);
+  ompl::RNG::setSeed(1);
+  expectPERRTstarSolves(p);
+}
+
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
   const auto terrain = test::wallTerrain();
   auto in = inputsOn(terrain);
