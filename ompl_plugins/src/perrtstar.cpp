@@ -205,7 +205,13 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
   if (goal_s != nullptr && goalMotions_.size() < goal_s->maxSampleCount() && rng_.uniform01() < goalBias_ &&
       goal_s->canSample()) {
     goal_s->sampleGoal(state);
-    return true;
+    if (!goalSampleClosed(state, *goal_s)) return true;
+    // No motion can end at that goal state (it is in an obstacle's inflation disc, say),
+    // but a path may end anywhere within the threshold: aim at the region instead.
+    std::vector<double> offset(2);
+    rng_.uniformInBall(goal_s->getThreshold(), offset);
+    setXY(state, positionOf(state) + Eigen::Vector2d(offset[0], offset[1]));
+    return si_->satisfiesBounds(state);
   }
   if (bestGoalMotion_ != nullptr && path_bias_ > 0.0 && rng_.uniform01() < path_bias_ && sampleNearBestPath(state))
     return true;
@@ -213,6 +219,12 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
     return infSampler_->sampleUniform(state, bestCost_);
   sampler_->sampleUniform(state);
   return true;
+}
+
+bool PERRTstar::goalSampleClosed(const ompl::base::State* state, const ompl::base::GoalRegion& goal) const {
+  // A zero-length motion checks the state's own lattice cell, which every motion into it
+  // crosses last.
+  return goal.getThreshold() > 0.0 && (!si_->isValid(state) || !si_->checkMotion(state, state));
 }
 
 const std::vector<Eigen::Vector2d>& PERRTstar::bestPath() {

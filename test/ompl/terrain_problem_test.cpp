@@ -240,7 +240,7 @@ TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
 // A goal on the edge of a 0.5 m step: its own lattice cell's motion check fails (the rise),
 // and so does every point within a 5 cm threshold: no path can end there, an InputError
 // that names the check. The default 0.3 m threshold reaches the level ground beside it,
-// where a path may end, and a planner gets there.
+// where a path may end, and a planner gets there; so does a 0.1 m one.
 TEST(TerrainProblem, AGoalRegionWithNoPointThatPassesIsAnError) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   auto step = std::make_shared<test::AnalyticTerrain>();
@@ -255,13 +255,17 @@ TEST(TerrainProblem, AGoalRegionWithNoPointThatPassesIsAnError) {
   EXPECT_EQ(errorOf(in), "");
 
   in.check_endpoint_terrain = true;
-  in.threshold = 0.3;
-  const auto p = makeTerrainProblem(in);
-  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
-  EXPECT_EQ(region.goal_problem, "fails the motion check of its own terrain lattice cell");
-  EXPECT_GT(region.passing, 0u);
-  ompl::RNG::setSeed(1);
-  expectPERRTstarSolves(p);
+  for (const double threshold : {0.3, 0.1}) {
+    in.threshold = threshold;
+    const auto p = makeTerrainProblem(in);
+    const auto region = ompl_layer::checkGoalRegion(*p.pdef);
+    EXPECT_EQ(region.goal_problem, "fails the motion check of its own terrain lattice cell");
+    EXPECT_GT(region.passing, 0u);
+    // At 0.1 m the open part is a sliver no uniform sample finds in time: PE-RRT*'s goal
+    // samples aim at the region when no motion can end at the goal state.
+    ompl::RNG::setSeed(1);
+    expectPERRTstarSolves(p);
+  }
 }
 
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {

@@ -25,7 +25,8 @@ namespace pe_rrtstar::ompl_layer {
 
 /// PE-RRT* over a 2D (x, y) RealVectorStateSpace, metres.
 ///
-/// Each iteration samples (goal-biased; once a solution exists, with probability
+/// Each iteration samples (goal-biased, a goal state at which no motion can end replaced by
+/// a point uniform within the goal threshold; once a solution exists, with probability
 /// `path_bias` uniformly within `path_bias_radius` of a point drawn uniformly along the best
 /// path, else in the informed ellipse of the best cost), steers at most `range` metres from
 /// the nearest node, and estimates the new 2D node with the planner's TerrainEstimator. An
@@ -174,6 +175,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   const std::vector<Eigen::Vector2d>& bestPath();
   bool allocateSamplers();
   bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
+  /// Whether no motion can end at the goal sample `state`: it fails the validity checker
+  /// (with the obstacles found so far) or its own lattice cell's motion check. Such a
+  /// sample is replaced by one uniform within the goal's threshold.
+  bool goalSampleClosed(const ompl::base::State* state, const ompl::base::GoalRegion& goal) const;
   void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
   Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
   void rewire(Motion* motion, const std::vector<Motion*>& neighbours);
