@@ -16,6 +16,8 @@ trap 'chmod -R u+rwX "$work"; rm -rf "$work"' EXIT
   { echo "cannot generate the garden scene" >&2; exit 1; }
 "$perrt" scene --preset flat_grass --seed 2 --size 12 12 --resolution 0.05 --origin 512000 5403000 200 \
   --out "$work/utm" >/dev/null 2>&1 || { echo "cannot generate the UTM scene" >&2; exit 1; }
+"$perrt" scene --preset flat_grass --seed 2 --size 12 12 --resolution 0.2 --out "$work/sparse" >/dev/null 2>&1 ||
+  { echo "cannot generate the sparse scene" >&2; exit 1; }
 cfg="$work/s/scene.cfg"
 map="$work/s/map.pcd"
 tum="$work/s/trajectory.tum"
@@ -82,6 +84,7 @@ echo "| --- | --- | --- | --- |"
 plan "map missing" --set "problem.map=$work/missing.pcd"
 plan "map unreadable (chmod 000)" --set "problem.map=$work/unreadable.pcd" --set planner.time_limit=3
 plan "map is a directory" --set "problem.map=$work"
+plan "map too sparse for the plane radius (0.2 m scene)" --set "problem.map=$work/sparse/map.pcd"
 plan "map 0 bytes" --set "problem.map=$work/zero_bytes.pcd"
 plan "PCD truncated (half the file)" --set "problem.map=$work/truncated.pcd"
 plan "PCD header then random bytes" --set "problem.map=$work/corrupt_data.pcd"

@@ -240,6 +240,10 @@ int runBenchmark(const std::vector<std::string>& args) {
       fs::create_directories(fs::path(config.benchmark.output).parent_path());
     const auto registry = loadRegistry(config);
     const auto inputs = loadInputs(config);
+    const auto& names = config.benchmark.planners;
+    if (std::any_of(names.begin(), names.end(),
+                    [](const std::string& n) { return modeOfPlanner(n) != pe_rrtstar::EstimatorMode::kPro; }))
+      warnIfMapTooSparse("benchmark", config.problem.map, *inputs.map, config.estimator.surf);
     const auto truth = groundTruthOf(config);
     std::vector<PreparedPlanner> planners = preparePlanners(config, inputs, registry);
     requireDeclared(config.planner.parameters, planners);

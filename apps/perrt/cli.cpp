@@ -1,5 +1,7 @@
 #include "cli.h"
 
+#include "pe_rrtstar/plane/surf_plane.h"
+
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -25,6 +27,14 @@ bool parseOptions(const std::string& command, const std::string& synopsis, po::o
     throw UsageError(e.what());
   }
   return true;
+}
+
+void warnIfMapTooSparse(const std::string& command, const std::string& map_path, const pe_rrtstar::PointCloudMap& map,
+                        const pe_rrtstar::SurfPlaneOptions& surf) {
+  const std::string problem = pe_rrtstar::sparseMapProblem(map, surf);
+  if (!problem.empty())
+    std::cerr << "perrt " << command << ": warning: map '" << map_path << "': " << problem
+              << " ([estimator] plane_radius)\n";
 }
 
 }  // namespace perrt

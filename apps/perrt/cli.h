@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 
+namespace pe_rrtstar {
+class PointCloudMap;
+struct SurfPlaneOptions;
+}  // namespace pe_rrtstar
+
 namespace perrt {
 
 /// Exit codes of every subcommand.
@@ -38,6 +43,12 @@ bool parseOptions(const std::string& command, const std::string& synopsis,
                   const boost::program_options::positional_options_description& positional,
                   const std::vector<std::string>& args, boost::program_options::variables_map& vm,
                   std::ostream& out);
+
+/// Prints "perrt COMMAND: warning: map 'PATH': ..." on stderr when `map` is too sparse
+/// for Surf-Planes of `surf` (pe_rrtstar::sparseMapProblem), naming [estimator]
+/// plane_radius: most places would read as having no surface.
+void warnIfMapTooSparse(const std::string& command, const std::string& map_path, const pe_rrtstar::PointCloudMap& map,
+                        const pe_rrtstar::SurfPlaneOptions& surf);
 
 // The subcommands, one file each.
 int runSurf(const std::vector<std::string>& args);

@@ -146,6 +146,7 @@ int runEstimate(const std::vector<std::string>& args) {
   if (params.mode != pe_rrtstar::EstimatorMode::kPro) {
     if (map_path.empty()) throw UsageError("--map is required in mode '" + std::string(estimatorModeName(params.mode)) + "'");
     map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::load(map_path));
+    warnIfMapTooSparse("estimate", map_path, *map, params.surf);
   }
   const auto trajectory = pe_rrtstar::readTumFile(trajectory_path);
   const auto queries = pe_rrtstar::readPathCsv(queries_path).xy();

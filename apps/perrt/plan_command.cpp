@@ -197,6 +197,8 @@ int runPlan(const std::vector<std::string>& args) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const auto registry = loadRegistry(config);
   const auto inputs = loadInputs(config);
+  if (modeOfPlanner(config.planner.name) != pe_rrtstar::EstimatorMode::kPro)
+    warnIfMapTooSparse("plan", config.problem.map, *inputs.map, config.estimator.surf);
   const PlanningProblem problem = makeProblem(config, inputs, registry, config.planner.name);
   std::cout << "perrt plan: " << config.planner.name << " for " << config.planner.time_limit << " s from ("
             << config.problem.start.transpose() << ") to (" << config.problem.goal.transpose() << ")\n";

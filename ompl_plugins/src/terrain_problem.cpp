@@ -65,11 +65,21 @@ std::string latticeNote(const Eigen::Vector2d& p, const TerrainEstimator& estima
   return lattice ? " (read at its terrain lattice node " + point(lattice->nodeOf(p.x(), p.y())) + ")" : "";
 }
 
+// Why the Surf-Plane fit found no surface, for the messages about an endpoint: a sparse map
+// or a hole shows as too few points. The fit's points leave out those overhead (a canopy).
+std::string surfaceShortfall(const SurfPlane& s) {
+  const std::string within = " within the plane radius, not counting any canopy";
+  if (s.status == SurfPlaneStatus::kDegenerate)
+    return std::to_string(s.points) + " map points" + within + ", which span no plane";
+  if (s.points == 0) return "no map point" + within;
+  return "only " + std::to_string(s.points) + " map points" + within + ": fewer than the fit's min_points";
+}
+
 // What makes the terrain at `p` unfit for an endpoint, as `estimator` reads it ("" if
 // nothing): a clear error beats a planner that silently finds nothing.
 std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& estimator) {
   const TerrainEstimate e = estimator.estimate(p.x(), p.y());
-  if (!e.has_surface) return "has no surface in the map";
+  if (!e.has_surface) return "has no surface in the map (" + surfaceShortfall(e.surf) + ")";
   if (e.obstacle) return "is on an obstacle";
   if (e.traversability >= 1.0) return "is not traversable (tau = " + std::to_string(e.traversability) + ")";
   return "";

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace pe_rrtstar {
 namespace {
@@ -67,6 +69,16 @@ GridIndex2D::GridIndex2D(std::vector<Point> points, double cell_size) {
   for (std::size_t c = 0; c < cell_max_z_.size(); ++c)
     if (cell_start_[c] < cell_start_[c + 1] && !std::isnan(points_[cell_start_[c]].z()))
       cell_max_z_[c] = points_[cell_start_[c]].z();
+}
+
+double GridIndex2D::medianOccupiedDensity() const {
+  std::vector<std::uint32_t> counts;
+  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+    if (cell_start_[c + 1] > cell_start_[c]) counts.push_back(cell_start_[c + 1] - cell_start_[c]);
+  if (counts.empty()) return 0.0;
+  const auto middle = counts.begin() + static_cast<std::ptrdiff_t>(counts.size() / 2);
+  std::nth_element(counts.begin(), middle, counts.end());
+  return static_cast<double>(*middle) / (cell_size_ * cell_size_);
 }
 
 void GridIndex2D::sortHighestFirst(std::uint32_t begin, std::uint32_t end) {

@@ -1,6 +1,7 @@
 #include "pe_rrtstar/map/point_cloud_map.h"
 
 #include "cloud_file_reader.h"
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 
 #include <cmath>
@@ -70,6 +71,8 @@ PointCloudMap PointCloudMap::load(const std::string& path, const PointCloudMapOp
                      " read, " + std::to_string(map.report_.dropped_non_finite) + " non-finite)");
   return map;
 }
+
+double PointCloudMap::typicalPointsWithin(double r) const { return kPi * r * r * index_.medianOccupiedDensity(); }
 
 void PointCloudMap::cylinderQuery(double x, double y, double r, std::vector<Eigen::Vector3f>& out) const {
   index_.radiusQuery(static_cast<float>(x - origin_.x()), static_cast<float>(y - origin_.y()),

@@ -13,6 +13,7 @@
 #include <limits>
 #include <utility>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 
 namespace pe_rrtstar {
@@ -637,6 +638,22 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
   return fitPlane(points, points, options.radius, x, y, options, seed, workspace.buffers());
+}
+
+std::string sparseMapProblem(const PointCloudMap& map, const SurfPlaneOptions& options) {
+  const double typical = map.typicalPointsWithin(options.radius);
+  const double needed = static_cast<double>(options.min_points);
+  if (typical >= needed) return "";
+  const double density = typical / (kPi * options.radius * options.radius);  // points/m²
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "its median density is " << density
+     << " points/m² (over its occupied index cells): a Surf-Plane radius of " << std::setprecision(2)
+     << options.radius << " m typically holds " << std::setprecision(1) << typical << " of them, fewer than min_points = "
+     << options.min_points << ", so most places will have no surface";
+  if (density > 0.0)
+    os << "; a radius of " << std::setprecision(2) << std::ceil(100.0 * std::sqrt(needed / (kPi * density))) / 100.0
+       << " m or more typically holds " << options.min_points;
+  return os.str();
 }
 
 SurfPlaneFitter::SurfPlaneFitter(const PointCloudMap& map, const SurfPlaneOptions& options)

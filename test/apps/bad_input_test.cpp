@@ -96,6 +96,19 @@ TEST_F(BadInput, CloudsWithoutAUsablePoint) {
   expectFailure("--set 'problem.map=" + path("huge.pcd") + "'", {"huge.pcd", "corrupt coordinates"});
 }
 
+// A map of one return per 0.2 m cell and the default 0.15 m plane radius: perrt warns with
+// the typical count and a radius that would do, and the start's error says how few points
+// its fit found.
+TEST_F(BadInput, AMapTooSparseForThePlaneRadius) {
+  const auto r = perrt("scene --preset flat_grass --seed 2 --size 8 8 --resolution 0.2 --out '" + path("sparse") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expectFailure("--set 'problem.map=" + path("sparse/map.pcd") + "'",
+                {"perrt plan: warning: map '", "sparse/map.pcd': its median density is ",
+                 "a Surf-Plane radius of 0.15 m typically holds ", "fewer than min_points = 10",
+                 "m or more typically holds 10 ([estimator] plane_radius)", "has no surface in the map (only ",
+                 "map points within the plane radius, not counting any canopy: fewer than the fit's min_points)"});
+}
+
 TEST_F(BadInput, MissingMapOfASceneConfigurationWritesNothingElsewhere) {
   fs::create_directories(path("elsewhere"));
   expectFailure("--set 'problem.map=" + path("elsewhere/missing.pcd") + "'", {"missing.pcd", "no such file"});

@@ -343,6 +343,20 @@ TEST(GridIndex2D, DegenerateQueriesReturnNothingAndDoNotCrash) {
   EXPECT_EQ(spans, 0);
 }
 
+// Points 0.1 m apart, between the 0.2 m cells' edges: four a cell, 100 per m². A hole
+// (cells without points) does not dilute the median; a denser patch in few cells does not
+// move it.
+TEST(GridIndex2D, MedianOccupiedDensityIsThatOfTheTypicalCellWithPoints) {
+  std::vector<Eigen::Vector3f> pts = {{0.0f, 0.0f, 0.0f}};  // the grid's corner: cells from (0, 0)
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 20; ++j)
+      if (!(i >= 10 && i < 20)) pts.emplace_back(0.1f * i + 0.05f, 0.1f * j + 0.05f, 0.0f);  // a 1 m hole
+  for (int k = 0; k < 64; ++k) pts.emplace_back(0.01f * (k % 8) + 0.41f, 0.01f * (k / 8) + 0.41f, 1.0f);
+  const GridIndex2D index(pts, 0.2);
+  EXPECT_NEAR(index.medianOccupiedDensity(), 100.0, 1e-9);
+  EXPECT_EQ(GridIndex2D().medianOccupiedDensity(), 0.0);
+}
+
 TEST(GridIndex2D, EmptyAndSinglePointIndexes) {
   const GridIndex2D empty({}, 0.0);
   std::vector<Eigen::Vector3f> got;

@@ -382,6 +382,26 @@ TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
 // Inside a trunk the map has no ground, only the canopy 4 m up: measured from the lowest
 // return nearby (outside the trunk) the canopy is overhead, so there is no surface; without
 // the floor (floor_window 0) the fit took the canopy for a surface.
+// A map of 100 points/m²: a 0.15 m disc typically holds 7.1 of them, fewer than
+// min_points = 10, which a 0.18 m disc (10.2) holds; 0.2 m is enough.
+TEST(SurfPlane, AMapTooSparseForThePlaneRadiusIsNamedWithTheRadiusThatWouldDo) {
+  std::vector<Eigen::Vector3d> pts = {{0.0, 0.0, 0.0}};  // the index's corner: points between its cells' edges
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) pts.emplace_back(0.1 * i + 0.05, 0.1 * j + 0.05, 0.0);
+  const auto map = PointCloudMap::fromPoints(pts, PointCloudMapOptions{0.2});
+  EXPECT_NEAR(map.typicalPointsWithin(0.15), kPi * 0.15 * 0.15 * 100.0, 1e-9);
+  SurfPlaneOptions o;
+  o.radius = 0.15;
+  o.min_points = 10;
+  const std::string problem = sparseMapProblem(map, o);
+  for (const char* part : {"its median density is 100.0 points/m²", "a Surf-Plane radius of 0.15 m typically holds 7.1",
+                           "fewer than min_points = 10", "a radius of 0.18 m or more typically holds 10"})
+    EXPECT_NE(problem.find(part), std::string::npos) << "want '" << part << "' in: " << problem;
+  o.radius = 0.2;
+  EXPECT_EQ(sparseMapProblem(map, o), "");
+  EXPECT_NE(sparseMapProblem(PointCloudMap(), o).find("its median density is 0.0"), std::string::npos);
+}
+
 TEST(SurfPlane, InsideATrunkTheCanopyIsOverheadAndThereIsNoSurface) {
   std::vector<Eigen::Vector3d> pts;
   for (const auto& p : test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.1, 0.0))

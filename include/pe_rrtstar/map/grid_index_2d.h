@@ -36,6 +36,10 @@ class GridIndex2D {
   /// Points in the index's order (sorted by cell, then by z, highest first).
   const std::vector<Point>& points() const { return points_; }
 
+  /// Points per m² of the median cell among those that hold points (0 when empty): the
+  /// map's typical density where it has returns, whatever its holes and edges.
+  double medianOccupiedDensity() const;
+
   /// Lower-left and upper-right corner of the points' 2D bounding box (local frame).
   const Eigen::Vector2f& lower() const { return lower_; }
   const Eigen::Vector2f& upper() const { return upper_; }

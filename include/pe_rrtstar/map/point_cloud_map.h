@@ -66,6 +66,12 @@ class PointCloudMap {
   /// The spatial index over the local-frame points.
   const GridIndex2D& local() const { return index_; }
 
+  /// The points a vertical cylinder of radius r (metres) typically holds: π r² times the
+  /// index's median density over its occupied cells (GridIndex2D::medianOccupiedDensity).
+  /// A Surf-Plane radius whose cylinder typically holds fewer than the fit's min_points is
+  /// too small for the map: most fits would find too few points.
+  double typicalPointsWithin(double r) const;
+
   /// Appends the local-frame points within horizontal distance r (metres) of the
   /// input-frame location (x, y) to `out`: a vertical cylinder query.
   void cylinderQuery(double x, double y, double r, std::vector<Eigen::Vector3f>& out) const;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace pe_rrtstar {
@@ -144,6 +145,13 @@ SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, dou
 /// As above, with `workspace`'s buffers.
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace);
+
+/// Why `map` is too sparse for Surf-Planes of `options`, "" if it is not: a cylinder of
+/// options.radius typically holds fewer than options.min_points of its points
+/// (PointCloudMap::typicalPointsWithin), so most fits would find too few and most places
+/// would read as having no surface. Names the typical count and the radius, to the
+/// centimetre above, whose cylinder typically holds min_points.
+std::string sparseMapProblem(const PointCloudMap& map, const SurfPlaneOptions& options);
 
 /// Fits Surf-Planes on a map. Thread-safe: fit() is const and keeps no state (a workspace
 /// passed to it belongs to the calling thread).
