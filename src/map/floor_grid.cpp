@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,19 +13,48 @@ namespace {
 
 constexpr std::int64_t kReach = 2;  // cells on each side: a 5 × 5 block
 
-// In-place running minimum over 2·kReach + 1 neighbours along one axis of a row-major grid.
-void minimumAlong(std::vector<float>& v, std::int64_t nx, std::int64_t ny, bool along_x) {
+// The floor is the kLowest-th lowest return of the block, not the lowest: real LiDAR has
+// isolated returns below the ground (multipath, noise), and one of them 2 m down made every
+// return above it overhead, no surface for a metre around (docs/reliability.md).
+constexpr std::size_t kLowest = 5;
+using Lowest = std::array<float, kLowest>;  // ascending, padded with +infinity
+
+Lowest noneYet() {
+  Lowest l;
+  l.fill(std::numeric_limits<float>::infinity());
+  return l;
+}
+
+void insert(Lowest& l, float z) {
+  if (!(z < l.back())) return;
+  std::size_t i = kLowest - 1;
+  for (; i > 0 && l[i - 1] > z; --i) l[i] = l[i - 1];
+  l[i] = z;
+}
+
+// The kLowest lowest of two such lists: those of their union.
+Lowest merged(const Lowest& a, const Lowest& b) {
+  Lowest out;
+  std::size_t i = 0, j = 0;
+  for (float& o : out) o = (j >= kLowest || (i < kLowest && a[i] <= b[j])) ? a[i++] : b[j++];
+  return out;
+}
+
+// In place: each cell's list becomes that of its 2·kReach + 1 neighbours along one axis of
+// a row-major grid (the kLowest lowest of a union are among each part's kLowest lowest, so
+// the 5 × 5 block is one pass along x and one along y).
+void lowestAlong(std::vector<Lowest>& v, std::int64_t nx, std::int64_t ny, bool along_x) {
   const std::int64_t n = along_x ? nx : ny, lines = along_x ? ny : nx;
-  std::vector<float> line(static_cast<std::size_t>(n));
+  std::vector<Lowest> line(static_cast<std::size_t>(n));
   for (std::int64_t l = 0; l < lines; ++l) {
-    const auto at = [&](std::int64_t i) -> float& {
+    const auto at = [&](std::int64_t i) -> Lowest& {
       return v[static_cast<std::size_t>(along_x ? l * nx + i : i * nx + l)];
     };
     for (std::int64_t i = 0; i < n; ++i) line[static_cast<std::size_t>(i)] = at(i);
     for (std::int64_t i = 0; i < n; ++i) {
-      float m = std::numeric_limits<float>::infinity();
+      Lowest m = noneYet();
       for (std::int64_t j = std::max<std::int64_t>(0, i - kReach); j <= std::min(n - 1, i + kReach); ++j)
-        m = std::min(m, line[static_cast<std::size_t>(j)]);
+        m = merged(m, line[static_cast<std::size_t>(j)]);
       at(i) = m;
     }
   }
@@ -42,15 +72,16 @@ FloorGrid::FloorGrid(const GridIndex2D& points, double window) : window_(window)
   const Eigen::Vector2f extent = points.upper() - lower_;
   nx_ = static_cast<std::int64_t>(std::floor(extent.x() * inv_cell_)) + 1;
   ny_ = static_cast<std::int64_t>(std::floor(extent.y() * inv_cell_)) + 1;
-  lowest_.assign(static_cast<std::size_t>(nx_ * ny_), std::numeric_limits<float>::infinity());
+  std::vector<Lowest> lowest(static_cast<std::size_t>(nx_ * ny_), noneYet());
   for (const auto& p : points.points()) {
     const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x() - lower_.x()) * inv_cell_), 0, nx_ - 1);
     const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y() - lower_.y()) * inv_cell_), 0, ny_ - 1);
-    float& m = lowest_[static_cast<std::size_t>(iy * nx_ + ix)];
-    m = std::min(m, p.z());
+    insert(lowest[static_cast<std::size_t>(iy * nx_ + ix)], p.z());
   }
-  minimumAlong(lowest_, nx_, ny_, true);
-  minimumAlong(lowest_, nx_, ny_, false);
+  lowestAlong(lowest, nx_, ny_, true);
+  lowestAlong(lowest, nx_, ny_, false);
+  lowest_.resize(lowest.size());
+  for (std::size_t c = 0; c < lowest.size(); ++c) lowest_[c] = lowest[c].back();
 }
 
 float FloorGrid::lowestNear(float x, float y) const {

@@ -39,6 +39,25 @@ TEST(FloorGrid, TheLowestReturnNearbyLiesOutsideTheTrunk) {
   EXPECT_EQ(floor.lowestNear(outside.x(), outside.y()), std::numeric_limits<float>::infinity());
 }
 
+// Up to four stray returns below the ground in a block (multipath, noise) do not set the
+// floor; five do, as ground would. A block with fewer than five returns has none.
+TEST(FloorGrid, StrayLowReturnsDoNotSetTheFloor) {
+  const auto floorAt = [](const std::vector<Eigen::Vector3d>& pts, double x, double y) {
+    const auto map = PointCloudMap::fromPoints(pts);
+    const FloorGrid floor(map.local(), 0.5);
+    const Eigen::Vector3f q = map.toLocal(Eigen::Vector3d(x, y, 0.0));
+    return map.toInput(Eigen::Vector3f(q.x(), q.y(), floor.lowestNear(q.x(), q.y()))).z();
+  };
+  std::vector<Eigen::Vector3d> pts = test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.0, 0.0);  // z = 0
+  EXPECT_NEAR(floorAt(pts, 0.0, 0.0), 0.0, 1e-6);
+  for (int k = 0; k < 4; ++k) pts.emplace_back(0.1 * k, 0.05, -2.0 - 0.1 * k);
+  EXPECT_NEAR(floorAt(pts, 0.0, 0.0), 0.0, 1e-6) << "four stray returns 2 m down";
+  pts.emplace_back(0.0, 0.1, -2.5);
+  EXPECT_NEAR(floorAt(pts, 0.0, 0.0), -2.0, 1e-6) << "a fifth: the fifth lowest of the block";
+  EXPECT_EQ(floorAt({{0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.0, 0.1, 0.0}, {0.1, 0.1, 0.0}}, 0.0, 0.0),
+            std::numeric_limits<float>::infinity());
+}
+
 TEST(FloorGrid, BadWindowAndEmptyMap) {
   const auto map = PointCloudMap::fromPoints({{0, 0, 0}});
   EXPECT_THROW(FloorGrid(map.local(), 0.0), InputError);

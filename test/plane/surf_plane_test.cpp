@@ -402,6 +402,22 @@ TEST(SurfPlane, AMapTooSparseForThePlaneRadiusIsNamedWithTheRadiusThatWouldDo) {
   EXPECT_NE(sparseMapProblem(PointCloudMap(), o).find("its median density is 0.0"), std::string::npos);
 }
 
+// One stray return 2 m below the ground (multipath): with the lowest return as the floor
+// everything above it was overhead and the ground had no surface for a metre around.
+TEST(SurfPlane, AStrayReturnBelowTheGroundLeavesTheSurface) {
+  std::vector<Eigen::Vector3d> pts = test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.1, 0.0);
+  const auto clean = PointCloudMap::fromPoints(pts);
+  pts.emplace_back(0.2, 0.1, -2.0);
+  const auto stray = PointCloudMap::fromPoints(pts);
+  const SurfPlaneOptions o;  // floor_window 0.5 m, overhead_clearance 1.5 m
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{0.5, -0.3}, std::pair{-0.2, 0.4}}) {
+    const SurfPlane a = SurfPlaneFitter(clean, o).fit(x, y), b = SurfPlaneFitter(stray, o).fit(x, y);
+    ASSERT_TRUE(b.valid()) << x << ", " << y;
+    EXPECT_EQ(b.points, a.points);
+    EXPECT_NEAR(b.z(), a.z(), 1e-6);  // the map is re-centred on another box: float rounding
+  }
+}
+
 TEST(SurfPlane, InsideATrunkTheCanopyIsOverheadAndThereIsNoSurface) {
   std::vector<Eigen::Vector3d> pts;
   for (const auto& p : test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, 0.1, 0.0))

@@ -11,10 +11,12 @@
 
 namespace pe_rrtstar {
 
-/// The lowest return within about `window` metres of a location: a grid of window/2 cells
-/// over the points' extent, each holding the lowest z of the returns in the 5 × 5 block of
+/// The floor within about `window` metres of a location: a grid of window/2 cells over the
+/// points' extent, each holding the fifth lowest z of the returns in the 5 × 5 block of
 /// cells centred on it, so that lowestNear(x, y) looks at least `window` and at most
-/// 1.5 `window` along each axis from (x, y). In the points' (local) frame, metres.
+/// 1.5 `window` along each axis from (x, y). The fifth, not the lowest: up to four stray
+/// returns below the ground (multipath, noise) in a block do not set it. In the points'
+/// (local) frame, metres.
 ///
 /// Inside a trunk a LiDAR sees no ground, only the canopy metres above: a Surf-Plane there
 /// fits the canopy. Measured from the lowest return nearby, which lies outside the trunk
@@ -24,8 +26,8 @@ class FloorGrid {
   /// \throws InputError if window is not finite and > 0.
   FloorGrid(const GridIndex2D& points, double window);
 
-  /// Lowest z near local (x, y); +infinity where the block holds no return or (x, y) is
-  /// outside the grid.
+  /// The floor's z near local (x, y); +infinity where the block holds fewer than five
+  /// returns or (x, y) is outside the grid.
   float lowestNear(float x, float y) const;
 
   double window() const { return window_; }

@@ -54,7 +54,8 @@ struct SurfPlaneOptions {
   /// sets this from its mode and tilt_trend, whatever it is given.
   bool measure_density_gradient = true;
   /// SurfPlaneFitter leaves out, before fitting, the points more than overhead_clearance
-  /// above the lowest return within this distance (FloorGrid), metres; 0 turns it off.
+  /// above the floor within this distance (FloorGrid: its fifth lowest return, so that a
+  /// few stray returns below the ground do not set it), metres; 0 turns it off.
   /// Inside a trunk the map holds only the canopy, metres up: with the floor taken outside
   /// the trunk, such a disc has no surface instead of a plane in the canopy. It must exceed
   /// the thickest trunk's radius; ground steeper than about 55° over that distance would
