@@ -12,6 +12,7 @@ namespace pe_rrtstar {
 namespace {
 
 constexpr std::int64_t kReach = 2;  // cells on each side: a 5 × 5 block
+constexpr double kMaxCellsPerReturn = 4.0;
 
 // The floor is the kLowest-th lowest return of the block, not the lowest: real LiDAR has
 // isolated returns below the ground (multipath, noise), and one of them 2 m down made every
@@ -66,10 +67,14 @@ FloorGrid::FloorGrid(const GridIndex2D& points, double window) : window_(window)
   if (!(window > 0.0) || !std::isfinite(window))
     throw InputError("floor grid: window must be finite and > 0 m (got " + std::to_string(window) + ")");
   if (points.empty()) return;
-  cell_ = static_cast<float>(0.5 * window);
-  inv_cell_ = 1.0f / cell_;
   lower_ = points.lower();
   const Eigen::Vector2f extent = points.upper() - lower_;
+  // Memory: at most kMaxCellsPerReturn cells a return (and 2^20 in any case), each 20 bytes
+  // while the grid is built; on a map that sparse the cells grow and the block with them.
+  const double area = (static_cast<double>(extent.x()) + window) * (static_cast<double>(extent.y()) + window);
+  const double max_cells = std::max(static_cast<double>(1 << 20), kMaxCellsPerReturn * static_cast<double>(points.size()));
+  cell_ = static_cast<float>(std::max(0.5 * window, std::sqrt(area / max_cells)));
+  inv_cell_ = 1.0f / cell_;
   nx_ = static_cast<std::int64_t>(std::floor(extent.x() * inv_cell_)) + 1;
   ny_ = static_cast<std::int64_t>(std::floor(extent.y() * inv_cell_)) + 1;
   std::vector<Lowest> lowest(static_cast<std::size_t>(nx_ * ny_), noneYet());

@@ -58,6 +58,18 @@ TEST(FloorGrid, StrayLowReturnsDoNotSetTheFloor) {
             std::numeric_limits<float>::infinity());
 }
 
+// A 10 km map of a hundred returns: 0.25 m cells would be 1.6e9 (32 GB while built); the
+// cells grow instead, and the floor near the returns is still theirs.
+TEST(FloorGrid, AHugeSparseMapGetsCoarserCellsNotAHugeGrid) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int k = 0; k < 100; ++k) pts.emplace_back(0.1 * (k % 10), 0.1 * (k / 10), 0.01 * k);
+  pts.emplace_back(10000.0, 10000.0, 0.0);
+  const auto map = PointCloudMap::fromPoints(pts);
+  const FloorGrid floor(map.local(), 0.5);
+  const Eigen::Vector3f q = map.toLocal(Eigen::Vector3d(0.5, 0.5, 0.0));
+  EXPECT_NEAR(map.toInput(Eigen::Vector3f(q.x(), q.y(), floor.lowestNear(q.x(), q.y()))).z(), 0.04, 1e-3);
+}
+
 TEST(FloorGrid, BadWindowAndEmptyMap) {
   const auto map = PointCloudMap::fromPoints({{0, 0, 0}});
   EXPECT_THROW(FloorGrid(map.local(), 0.0), InputError);

@@ -16,7 +16,8 @@ namespace pe_rrtstar {
 /// cells centred on it, so that lowestNear(x, y) looks at least `window` and at most
 /// 1.5 `window` along each axis from (x, y). The fifth, not the lowest: up to four stray
 /// returns below the ground (multipath, noise) in a block do not set it. In the points'
-/// (local) frame, metres.
+/// (local) frame, metres. On a map so sparse that the cells would outnumber its returns
+/// four to one (and 2^20), the cells grow to that count, and the block with them.
 ///
 /// Inside a trunk a LiDAR sees no ground, only the canopy metres above: a Surf-Plane there
 /// fits the canopy. Measured from the lowest return nearby, which lies outside the trunk
