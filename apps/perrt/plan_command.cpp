@@ -119,7 +119,7 @@ std::string goalRegionText(const pe_rrtstar::ompl_layer::GoalRegionCheck& g, dou
     return goal + ", and none of the " + std::to_string(g.points) + tried +
            " the checks: with the obstacles found, no path can end in the goal region";
   return goal + "; " + std::to_string(g.passing) + " of the " + std::to_string(g.points) + tried +
-         ", and the planner reached none of them (a longer planner.time_limit may)";
+         ", but the planner reached none of them: the way there is closed, or longer than the time limit allowed";
 }
 
 double length3d(const std::vector<pe_rrtstar::TerrainEstimate>& e) {

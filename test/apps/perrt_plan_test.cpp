@@ -60,7 +60,7 @@ TEST_F(PerrtPlan, ARunWithoutAnExactPathReportsTheGoalRegion) {
                        " --set 'output.dir=" + o + "'");
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("perrt plan: no exact path to the goal within 0.1 s; the goal passes the checks; 136 of the "
-                       "136 points tried within the goal threshold (0.3 m) pass, and the planner reached none"),
+                       "136 points tried within the goal threshold (0.3 m) pass, but the planner reached none of them"),
             std::string::npos)
       << r.err;
   std::ifstream in(o + "/report.json");

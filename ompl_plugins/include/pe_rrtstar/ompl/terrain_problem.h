@@ -112,8 +112,9 @@ struct GoalRegionCheck {
 /// Tries the goal region of `pdef` (makeTerrainProblem's: a GoalState over a space checked
 /// by a TerrainValidityChecker) against the checks as they stand now. After a run without
 /// an exact path, no passing point means the region is closed to every path as the planner
-/// now sees it (the goal inside a bush, say); some means the planner did not reach them in
-/// time. Estimates each point: about a cold estimate and a body check a point.
+/// now sees it (the goal inside a bush, say); some means the planner did not reach them
+/// (the way there closed, or longer than its time allowed). Estimates each point: about a
+/// cold estimate and a body check a point.
 /// \throws std::invalid_argument for a definition not of that kind.
 GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef);
 
