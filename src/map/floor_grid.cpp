@@ -54,8 +54,10 @@ void lowestAlong(std::vector<Lowest>& v, std::int64_t nx, std::int64_t ny, bool 
     for (std::int64_t i = 0; i < n; ++i) line[static_cast<std::size_t>(i)] = at(i);
     for (std::int64_t i = 0; i < n; ++i) {
       Lowest m = noneYet();
+      // A list whose lowest is no lower than m's highest adds nothing: on a sparse map most
+      // cells are empty, and the merge would dominate the build.
       for (std::int64_t j = std::max<std::int64_t>(0, i - kReach); j <= std::min(n - 1, i + kReach); ++j)
-        m = merged(m, line[static_cast<std::size_t>(j)]);
+        if (const Lowest& other = line[static_cast<std::size_t>(j)]; other.front() < m.back()) m = merged(m, other);
       at(i) = m;
     }
   }

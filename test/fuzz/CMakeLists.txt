@@ -3,9 +3,9 @@
 #    seed corpus corpus/<target>/ through the target; registered as a fast ctest test.
 #  * With PE_RRTSTAR_FUZZ=ON and clang: <target>, the real fuzzer (-fsanitize=fuzzer), e.g.
 #      CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPE_RRTSTAR_FUZZ=ON -DPE_RRTSTAR_BUILD_BENCHMARKS=OFF
-#      cmake --build build-fuzz --target fuzz_tum fuzz_ini_config fuzz_cloud
+#      cmake --build build-fuzz --target fuzz_tum fuzz_ini_config fuzz_cloud fuzz_surf_plane
 #      build-fuzz/bin/fuzz_tum -max_total_time=60 CORPUS_DIR test/fuzz/corpus/fuzz_tum
-set(_pe_rrtstar_fuzz_targets fuzz_ini_config fuzz_tum fuzz_cloud)
+set(_pe_rrtstar_fuzz_targets fuzz_ini_config fuzz_tum fuzz_cloud fuzz_surf_plane)
 
 foreach(t ${_pe_rrtstar_fuzz_targets})
   add_executable(${t}_replay ${t}.cpp replay_main.cpp)

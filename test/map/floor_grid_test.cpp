@@ -1,11 +1,13 @@
 #include "pe_rrtstar/map/floor_grid.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/random.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "test_clouds.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -68,6 +70,44 @@ TEST(FloorGrid, AHugeSparseMapGetsCoarserCellsNotAHugeGrid) {
   const FloorGrid floor(map.local(), 0.5);
   const Eigen::Vector3f q = map.toLocal(Eigen::Vector3d(0.5, 0.5, 0.0));
   EXPECT_NEAR(map.toInput(Eigen::Vector3f(q.x(), q.y(), floor.lowestNear(q.x(), q.y()))).z(), 0.04, 1e-3);
+}
+
+// The floor near every cell centre is the fifth lowest z of the returns in the 5 × 5 block
+// of cells around it, as a brute force over the returns finds it: clustered returns with
+// ties (z on a 1 cm step), empty stretches, the map's edges. Cells of window/2 = 0.25 m,
+// placed as the grid places them (from the index's lower corner, in float).
+TEST(FloorGrid, IsTheFifthLowestOfItsBlockAsBruteForceFindsIt) {
+  SplitMix64 rng(5);
+  std::vector<Eigen::Vector3d> pts;
+  for (int k = 0; k < 3000; ++k) {
+    const double x = rng.uniform() * 6.0, y = rng.uniform() * 4.0;
+    if (x > 2.0 && x < 3.5) continue;  // an empty band, wider than a block
+    pts.emplace_back(x, y, 0.01 * std::floor(rng.uniform() * 50.0));
+  }
+  const auto map = PointCloudMap::fromPoints(pts);
+  const FloorGrid floor(map.local(), 0.5);
+  const float cell = 0.25f, inverse = 1.0f / cell;
+  const Eigen::Vector2f lower = map.local().lower();
+  const auto cellOf = [&](float v, float origin) { return static_cast<std::int64_t>((v - origin) * inverse); };
+  const std::int64_t nx = cellOf(map.local().upper().x(), lower.x()) + 1;
+  const std::int64_t ny = cellOf(map.local().upper().y(), lower.y()) + 1;
+  std::size_t finite = 0;
+  for (std::int64_t iy = 0; iy < ny; ++iy) {
+    for (std::int64_t ix = 0; ix < nx; ++ix) {
+      std::vector<float> block;
+      for (const Eigen::Vector3f& p : map.local().points())
+        if (std::abs(cellOf(p.x(), lower.x()) - ix) <= 2 && std::abs(cellOf(p.y(), lower.y()) - iy) <= 2)
+          block.push_back(p.z());
+      std::sort(block.begin(), block.end());
+      const float want = block.size() >= 5 ? block[4] : std::numeric_limits<float>::infinity();
+      const float x = lower.x() + (static_cast<float>(ix) + 0.5f) * cell;
+      const float y = lower.y() + (static_cast<float>(iy) + 0.5f) * cell;
+      ASSERT_EQ(floor.lowestNear(x, y), want) << "cell (" << ix << ", " << iy << ")";
+      finite += std::isfinite(want);
+    }
+  }
+  EXPECT_GT(finite, 100u);
+  EXPECT_LT(finite, static_cast<std::size_t>(nx * ny)) << "the empty band has blocks without a floor";
 }
 
 TEST(FloorGrid, BadWindowAndEmptyMap) {

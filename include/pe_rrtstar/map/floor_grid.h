@@ -38,7 +38,7 @@ class FloorGrid {
   float cell_ = 1.0f, inv_cell_ = 1.0f;
   Eigen::Vector2f lower_ = Eigen::Vector2f::Zero();
   std::int64_t nx_ = 0, ny_ = 0;
-  std::vector<float> lowest_;  // by cell, row-major: the 5 × 5 block's minimum
+  std::vector<float> lowest_;  // by cell, row-major: the 5 × 5 block's fifth lowest z
 };
 
 }  // namespace pe_rrtstar
