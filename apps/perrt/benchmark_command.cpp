@@ -236,8 +236,10 @@ int runBenchmark(const std::vector<std::string>& args) {
           config.benchmark.seeds.empty() ? config.planner.seed : config.benchmark.seeds.front()));
       seeded = true;
     }
-    if (!fs::path(config.benchmark.output).parent_path().empty())
-      fs::create_directories(fs::path(config.benchmark.output).parent_path());
+    if (const fs::path logs = fs::path(config.benchmark.output).parent_path(); !logs.empty()) {
+      requireCreatableDirectory("the directory of benchmark.output", logs.string());
+      fs::create_directories(logs);
+    }
     const auto registry = loadRegistry(config);
     const auto inputs = loadInputs(config);
     const auto& names = config.benchmark.planners;

@@ -1,8 +1,13 @@
 #include "cli.h"
 
+#include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/plane/surf_plane.h"
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 namespace po = boost::program_options;
 
@@ -35,6 +40,24 @@ void warnIfMapTooSparse(const std::string& command, const std::string& map_path,
   if (!problem.empty())
     std::cerr << "perrt " << command << ": warning: map '" << map_path << "': " << problem
               << " ([estimator] plane_radius)\n";
+}
+
+void requireCreatableDirectory(const std::string& what, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const fs::path& at, const std::string& problem) {
+    const std::string where = at == fs::path(dir) ? "" : ": '" + at.string() + "'";
+    throw pe_rrtstar::InputError(what + " '" + dir + "'" + where + " " + problem);
+  };
+  if (dir.empty()) fail(dir, "is empty");
+  std::error_code ec;
+  fs::path at = fs::absolute(dir, ec);
+  if (ec) fail(dir, "cannot be resolved: " + ec.message());
+  // The directory itself, or the nearest of its parents that exists.
+  while (!fs::exists(at, ec) && at.has_relative_path()) at = at.parent_path();
+  if (!fs::is_directory(at, ec)) fail(at, "exists and is not a directory");
+  const bool exists_already = at == fs::absolute(dir, ec);
+  if (!exists_already && ::access(at.c_str(), W_OK | X_OK) != 0)
+    fail(at, "is not a directory this user may create entries in");
 }
 
 }  // namespace perrt

@@ -50,6 +50,13 @@ bool parseOptions(const std::string& command, const std::string& synopsis,
 void warnIfMapTooSparse(const std::string& command, const std::string& map_path, const pe_rrtstar::PointCloudMap& map,
                         const pe_rrtstar::SurfPlaneOptions& surf);
 
+/// Checks, without creating anything, that directory `dir` (named `what` in the message,
+/// e.g. "output.dir") exists or can be created: it is a directory if it exists, and the
+/// nearest of its parents that exists is a writable directory. Run before the work, so that
+/// a bad output path is reported at once instead of after planning.
+/// \throws pe_rrtstar::InputError naming `what`, `dir` and the part of it at fault.
+void requireCreatableDirectory(const std::string& what, const std::string& dir);
+
 // The subcommands, one file each.
 int runSurf(const std::vector<std::string>& args);
 int runScene(const std::vector<std::string>& args);

@@ -193,6 +193,7 @@ int runPlan(const std::vector<std::string>& args) {
 
   if (config_path.empty()) config_path = makeDemoScene();
   const auto config = pe_rrtstar::PlanConfig::read(config_path, sets);
+  requireCreatableDirectory("output.dir", config.output_dir);
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(config.planner.seed));
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const auto registry = loadRegistry(config);

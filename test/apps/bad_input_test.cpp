@@ -208,5 +208,20 @@ TEST_F(BadInput, NonPositiveOrNonFiniteTimeLimit) {
   expectFailure("--set planner.time_limit=nan", {"planner.time_limit", "not a finite number"});
 }
 
+// An output directory that cannot be made is reported before the map is loaded, not after
+// planning: no "planning" line, nothing written.
+TEST_F(BadInput, OutputDirectoryThatCannotBeMadeFailsBeforePlanning) {
+  const std::string file = path("scene/map.pcd");
+  for (const std::string& out : {file, file + "/run"}) {
+    const auto r = perrt("plan '" + path("scene/scene.cfg") + "' --set planner.time_limit=0.3 --set 'output.dir=" +
+                         out + "'");
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("output.dir '" + out + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("map.pcd' exists and is not a directory"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("perrt plan: PERRTstar"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::is_regular_file(file));
+  }
+}
+
 }  // namespace
 }  // namespace pe_rrtstar
