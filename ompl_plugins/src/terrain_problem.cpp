@@ -93,7 +93,7 @@ std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& est
 // plannedStart() has ruled that out, so there it fails only on the body.
 std::string endpointProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
                             const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
-  const std::string terrain = terrainProblem(p, estimator);
+  std::string terrain = terrainProblem(p, estimator);
   if (!terrain.empty()) return terrain;
   if (obstacles.inInflation(p.x(), p.y()))
     return "lies within inflation_radius = " + formatShortest(obstacles.inflationRadius()) +
@@ -234,7 +234,7 @@ GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
   const Eigen::Vector2d centre = positionOf(goal->getState());
   GoalRegionCheck check;
   const auto tally = [&](const Eigen::Vector2d& p) {
-    const std::string problem = endpointProblem(p, *si, *checker->estimator(), *checker->obstacles());
+    std::string problem = endpointProblem(p, *si, *checker->estimator(), *checker->obstacles());
     ++check.points;
     check.passing += problem.empty() ? 1 : 0;
     return problem;

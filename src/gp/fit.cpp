@@ -304,8 +304,9 @@ std::vector<Eigen::VectorXd> coldStarts(const Eigen::VectorXd& default_start, co
   for (int r = 0; r < o.restarts; ++r) {
     Eigen::VectorXd x(p.lower.size());
     for (Eigen::Index k = 0; k < x.size(); ++k) x(k) = box.lower(k) + rng.uniform() * (box.upper(k) - box.lower(k));
-    const double cell_l = (r / kRatioCells + rng.uniform()) / length_cells;
-    const double cell_r = (r % kRatioCells + rng.uniform()) / kRatioCells;
+    const int length_cell = r / kRatioCells, ratio_cell = r % kRatioCells;  // this start's cell
+    const double cell_l = (length_cell + rng.uniform()) / length_cells;
+    const double cell_r = (ratio_cell + rng.uniform()) / kRatioCells;
     x(0) = box.lower(0) + cell_l * (box.upper(0) - box.lower(0));
     x(last) = box.lower(last) + cell_r * (box.upper(last) - box.lower(last));
     starts.push_back(x);
