@@ -24,8 +24,10 @@
 #   scripts/planner-soak.sh [RUNS=200] [TIME_LIMIT=0.3]   (PERRT selects the program, SOAK_ROBOT_RADIUS the radius,
 #   SOAK_SET space-separated extra `--set section.key=value` overrides, e.g. planner.path_bias_radius=1,
 #   SOAK_SCENES the number of scene seeds per preset, default 1: run i plans on preset i mod 4 with
-#   scene seed 1 + (i div 4) mod SOAK_SCENES and planner seed i + 1, so with more than one the runs
-#   also meet scenes that no other run saw)
+#   scene seed SOAK_FIRST_SCENE + (i div 4) mod SOAK_SCENES (SOAK_FIRST_SCENE default 1) and planner
+#   seed i + 1, so with more than one the runs also meet scenes that no other run saw;
+#   SOAK_SCENE_ARGS the scenes' size and resolution as `perrt scene` options, default
+#   "--size 16 16 --resolution 0.05"; empty for each preset's own, e.g. 30 m x 30 m at 2 cm)
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 perrt="${PERRT:-$root/build/bin/perrt}"
@@ -33,7 +35,10 @@ runs="${1:-200}"
 limit="${2:-0.3}"
 robot_radius="${SOAK_ROBOT_RADIUS:-0.3}"
 scenes="${SOAK_SCENES:-1}"
+first_scene="${SOAK_FIRST_SCENE:-1}"
 [[ "$scenes" =~ ^[1-9][0-9]*$ ]] || { echo "SOAK_SCENES must be a whole number >= 1 (got '$scenes')" >&2; exit 2; }
+[[ "$first_scene" =~ ^[0-9]+$ ]] || { echo "SOAK_FIRST_SCENE must be a whole number >= 0 (got '$first_scene')" >&2; exit 2; }
+read -r -a scene_args <<<"${SOAK_SCENE_ARGS---size 16 16 --resolution 0.05}"
 extra=()
 for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
@@ -42,11 +47,11 @@ presets=(hillside garden park flat_grass)
 crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0 escapes=0
 for ((i = 0; i < runs; ++i)); do
   preset="${presets[$((i % ${#presets[@]}))]}"
-  scene_seed=$((1 + (i / ${#presets[@]}) % scenes))
+  scene_seed=$((first_scene + (i / ${#presets[@]}) % scenes))
   p="$preset-$scene_seed"
   seed=$((i + 1))
   if [ ! -d "$work/$p" ]; then
-    "$perrt" scene --preset "$preset" --seed "$scene_seed" --size 16 16 --resolution 0.05 --out "$work/$p" >/dev/null 2>&1 ||
+    "$perrt" scene --preset "$preset" --seed "$scene_seed" "${scene_args[@]}" --out "$work/$p" >/dev/null 2>&1 ||
       { echo "cannot generate $preset with scene seed $scene_seed" >&2; exit 1; }
   fi
   out="$work/run$i"
