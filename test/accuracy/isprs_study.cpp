@@ -2,7 +2,9 @@
 // ground-only reference cloud, beside PCL's ProgressiveMorphologicalFilter.
 //   isprs_study DATA_DIR
 // The "robot" drives a straight line across each sample on the reference ground (its poses
-// are simulated there, base 0.5 m up); radii are scaled to the point density.
+// are simulated there, base 0.5 m up); radii are scaled to the point density. A second
+// table repeats pe with the Surf-Plane's floor on (floor_window W, overhead_clearance O):
+// how many of the same points still have a surface, and the errors there.
 
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
@@ -12,7 +14,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 using namespace pe_rrtstar;
 
@@ -27,6 +33,23 @@ SurfPlaneOptions airborneSurf() {
   o.min_points = 6;
   o.overhead_clearance = 1e9;  // an aircraft sees canopies from above: nothing is overhead
   return o;
+}
+
+// The same with the floor on: returns more than `overhead` above the fifth lowest return
+// within about `window` of a location are left out of its fit, metres.
+SurfPlaneOptions airborneSurfWithFloor(double window, double overhead) {
+  SurfPlaneOptions o = airborneSurf();
+  o.floor_window = window;
+  o.overhead_clearance = overhead;
+  return o;
+}
+
+// Root mean square of a sum of squares over n; "-" without any.
+std::string rms(double sum_squares, std::size_t n) {
+  if (n == 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", std::sqrt(sum_squares / static_cast<double>(n)));
+  return text;
 }
 
 // Poses along the segment a–b on the reference ground, 0.5 m apart.
@@ -72,46 +95,114 @@ struct PmfGround {
   }
 };
 
-void study(const std::string& dir, const std::string& sample) {
-  auto full = std::make_shared<const PointCloudMap>(PointCloudMap::load(dir + "/" + sample + "-utm.pcd"));
-  const PointCloudMap reference = PointCloudMap::load(dir + "/" + sample + "-utm-ground.pcd");
-  const SurfPlaneFitter truth(reference, airborneSurf());
-  const Eigen::Vector2d lo = full->lowerBound(), hi = full->upperBound();
-  const Eigen::Vector2d a = lo + 0.2 * (hi - lo), b(lo.x() + 0.8 * (hi.x() - lo.x()), lo.y() + 0.3 * (hi.y() - lo.y()));
-  const auto drive = simulatedDrive(truth, a, b);
+struct Sample {
+  std::string name;
+  std::shared_ptr<const PointCloudMap> full;
+  std::vector<Pose> drive;
+  std::unique_ptr<const PointCloudMap> reference;  // the ground-only cloud
+  std::unique_ptr<SurfPlaneFitter> truth;          // of *reference
+  std::vector<Eigen::Vector2d> queries;  // where the full cloud stands >= 0.5 m above the ground
+  std::vector<double> truth_z;
+};
+
+EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf) {
   EstimatorParameters p;
-  p.surf = airborneSurf();
+  p.surf = surf;
   p.base_height = kBase;
   p.training.spacing = 1.0;
   p.pose_variance_z = 0.01;
   p.traversability.h_crit = 1e3;  // every point is estimated; obstacles are not the question here
   p.map_resolution = 1.0;
-  const SPlaneEstimator pe(full, drive, p);
-  p.mode = EstimatorMode::kPf;
-  const SPlaneEstimator pf(full, drive, p);
-  const PmfGround pmf(*full);
-  const SurfPlaneFitter pmf_fit(pmf.map, airborneSurf());
+  return p;
+}
 
-  double e_pe = 0, e_pf = 0, e_pmf = 0;
-  std::size_t n = 0, veg = 0;
-  for (double x = lo.x() + 5; x < hi.x() - 5; x += 3.0) {
+Sample load(const std::string& dir, const std::string& name) {
+  Sample s;
+  s.name = name;
+  s.full = std::make_shared<const PointCloudMap>(PointCloudMap::load(dir + "/" + name + "-utm.pcd"));
+  s.reference = std::make_unique<const PointCloudMap>(PointCloudMap::load(dir + "/" + name + "-utm-ground.pcd"));
+  s.truth = std::make_unique<SurfPlaneFitter>(*s.reference, airborneSurf());
+  const Eigen::Vector2d lo = s.full->lowerBound(), hi = s.full->upperBound();
+  const Eigen::Vector2d a = lo + 0.2 * (hi - lo), b(lo.x() + 0.8 * (hi.x() - lo.x()), lo.y() + 0.3 * (hi.y() - lo.y()));
+  s.drive = simulatedDrive(*s.truth, a, b);
+  const SurfPlaneFitter surface(*s.full, airborneSurf());
+  for (double x = lo.x() + 5; x < hi.x() - 5; x += 3.0)
     for (double y = lo.y() + 5; y < hi.y() - 5; y += 3.0) {
-      const SurfPlane t = truth.fit(x, y);
-      const TerrainEstimate e = pe.estimate(x, y), f = pf.estimate(x, y);
-      const SurfPlane m = pmf_fit.fit(x, y);
-      if (!t.valid() || !e.has_surface || !f.has_surface || !m.valid()) continue;
+      const SurfPlane t = s.truth->fit(x, y), top = surface.fit(x, y);
       // Vegetated (or built) points only: where the full cloud's surface is above the ground.
-      if (e.surf.z() - t.z() < 0.5) continue;
-      const double dpe = e.support.z - t.z(), dpf = f.support.z - t.z(), dpmf = m.z() - t.z();
-      e_pe += dpe * dpe;
-      e_pf += dpf * dpf;
-      e_pmf += dpmf * dpmf;
-      ++n;
+      if (!t.valid() || !top.valid() || top.z() - t.z() < 0.5) continue;
+      s.queries.emplace_back(x, y);
+      s.truth_z.push_back(t.z());
+    }
+  return s;
+}
+
+// The support height one method gives at a point; nothing where it has no surface.
+using Height = std::function<std::optional<double>(const Eigen::Vector2d&)>;
+
+Height heightOf(const SPlaneEstimator& estimator) {
+  return [&estimator](const Eigen::Vector2d& q) -> std::optional<double> {
+    const TerrainEstimate e = estimator.estimate(q.x(), q.y());
+    if (!e.has_surface) return std::nullopt;
+    return e.support.z;
+  };
+}
+
+Height heightOf(const SurfPlaneFitter& fitter) {
+  return [&fitter](const Eigen::Vector2d& q) -> std::optional<double> {
+    const SurfPlane m = fitter.fit(q.x(), q.y());
+    if (!m.valid()) return std::nullopt;
+    return m.z();
+  };
+}
+
+// Each method's RMS error against the truth (formatted, m) over the sample's points where
+// every method has a surface, and how many those are.
+std::pair<std::size_t, std::vector<std::string>> errors(const Sample& s, const std::vector<Height>& methods) {
+  std::vector<double> sums(methods.size(), 0.0);
+  std::vector<double> z(methods.size());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.queries.size(); ++i) {
+    bool all = true;
+    for (std::size_t k = 0; k < methods.size() && all; ++k) {
+      const std::optional<double> h = methods[k](s.queries[i]);
+      all = h.has_value();
+      if (all) z[k] = *h;
+    }
+    if (!all) continue;
+    for (std::size_t k = 0; k < methods.size(); ++k) sums[k] += (z[k] - s.truth_z[i]) * (z[k] - s.truth_z[i]);
+    ++n;
+  }
+  std::vector<std::string> out;
+  for (const double sum : sums) out.push_back(rms(sum, n));
+  return {n, out};
+}
+
+void compare(const Sample& s) {
+  EstimatorParameters p = airborneEstimator(airborneSurf());
+  const SPlaneEstimator pe(s.full, s.drive, p);
+  p.mode = EstimatorMode::kPf;
+  const SPlaneEstimator pf(s.full, s.drive, p);
+  const PmfGround pmf(*s.full);
+  const SurfPlaneFitter pmf_fit(pmf.map, airborneSurf());
+  const auto [n, e] = errors(s, {heightOf(pe), heightOf(pf), heightOf(pmf_fit)});
+  std::printf("| %s | %zu | %zu | %s | %s | %s |\n", s.name.c_str(), s.drive.size(), n, e[0].c_str(), e[1].c_str(),
+              e[2].c_str());
+}
+
+// pe with the floor on, against pe without it and PMF on the points where it has a surface.
+void floorSweep(const Sample& s) {
+  const SPlaneEstimator plain(s.full, s.drive, airborneEstimator(airborneSurf()));
+  const PmfGround pmf(*s.full);
+  const SurfPlaneFitter pmf_fit(pmf.map, airborneSurf());
+  for (const double window : {5.0, 10.0, 20.0}) {
+    for (const double overhead : {1.0, 2.0, 4.0}) {
+      const SPlaneEstimator floored(s.full, s.drive, airborneEstimator(airborneSurfWithFloor(window, overhead)));
+      const auto [n, e] = errors(s, {heightOf(floored), heightOf(plain), heightOf(pmf_fit)});
+      std::printf("| %s | %.0f | %.0f | %zu of %zu | %s | %s | %s |\n", s.name.c_str(), window, overhead, n,
+                  s.queries.size(), e[0].c_str(), e[1].c_str(), e[2].c_str());
     }
   }
-  veg = n;
-  std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f |\n", sample.c_str(), drive.size(), veg, std::sqrt(e_pe / n),
-              std::sqrt(e_pf / n), std::sqrt(e_pmf / n));
 }
 
 }  // namespace
@@ -121,8 +212,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: isprs_study DATA_DIR (e.g. ../shared/data/isprs)\n");
     return 2;
   }
-  std::printf("| sample | drive poses | points above ground ≥ 0.5 m | pe RMSE (m) | pf RMSE (m) | PMF RMSE (m) |\n"
-              "| --- | --- | --- | --- | --- | --- |\n");
-  for (const char* s : {"samp11", "samp51"}) study(argv[1], s);
+  try {
+    std::vector<Sample> samples;
+    for (const char* name : {"samp11", "samp51"}) samples.push_back(load(argv[1], name));
+    std::printf("| sample | drive poses | points above ground ≥ 0.5 m | pe RMSE (m) | pf RMSE (m) | PMF RMSE (m) |\n"
+                "| --- | --- | --- | --- | --- | --- |\n");
+    for (const Sample& s : samples) compare(s);
+    std::printf("\n| sample | floor_window W (m) | overhead_clearance O (m) | points with a surface | pe with the floor | "
+                "pe | PMF |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (const Sample& s : samples) floorSweep(s);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isprs_study: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }
