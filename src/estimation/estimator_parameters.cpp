@@ -111,6 +111,9 @@ const std::vector<Entry>& table() {
              [](auto& p) -> auto& { return p.depth_trend; }),
       toggle("tilt_trend", "1: the EP-Plane's angles are the Surf-Plane's less the tilt its density gradient predicts, fitted along the trajectory; 0: the Surf-Plane's (the paper)",
              [](auto& p) -> auto& { return p.tilt_trend; }),
+      count("support_floor_rank", "pe: the S-Plane is lowered to the N-th lowest return of its disc when that lies more than support_floor_margin below it (0: off)",
+            [](auto& p) -> auto& { return p.support_floor_rank; }),
+      real("support_floor_margin", "pe: how far below the S-Plane the support_floor_rank-th lowest return must lie to lower it, m", [](auto& p) -> auto& { return p.support_floor_margin; }),
       {"seed", "seed of the RANSAC and of the GP restarts",
        [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
        [](const P& p) { return std::to_string(p.surf.seed); }},
@@ -170,6 +173,10 @@ void EstimatorParameters::validate() const {
           "must be finite and > 0 m^2");
   require(map_resolution > 0.0 && std::isfinite(map_resolution), "map_resolution", map_resolution,
           "must be finite and > 0 m");
+  require(support_floor_margin >= 0.0 && std::isfinite(support_floor_margin), "support_floor_margin",
+          support_floor_margin, "must be finite and >= 0 m");
+  require(support_floor_rank <= kMaxSupportFloorRank, "support_floor_rank", static_cast<double>(support_floor_rank),
+          "must be at most 16 (0: off)");
 }
 
 }  // namespace pe_rrtstar

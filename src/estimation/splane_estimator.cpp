@@ -8,7 +8,9 @@
 #include "pe_rrtstar/plane/orientation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace pe_rrtstar {
 namespace {
@@ -140,7 +142,7 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   e.w_z = w.z;
   e.w_roll = w.roll;
   e.w_pitch = w.pitch;
-  e.rigid_fraction = rigidFraction(e);
+  boundAndRigidFraction(e);
   params_.traversability.evaluate(e);
   return e;
 }
@@ -156,26 +158,56 @@ PlaneEstimate SPlaneEstimator::proWithMapPrior(double x, double y) const {
   return p;
 }
 
-// Share of the disc's points more than h_crit above the S-Plane (heights along the vertical
-// at each point), among those that are not overhead of the Surf-Plane.
-double SPlaneEstimator::rigidFraction(const TerrainEstimate& e) const {
+// Calls f(height) for each point of the plane's disc (PointCloudMap::cylinderQuery's points,
+// visited in place) with its height above the fused S-Plane, along the vertical there.
+template <class F>
+void SPlaneEstimator::forEachDiscHeight(const TerrainEstimate& e, F&& f) const {
   const PlaneEstimate& support = e.support;
   const Eigen::Vector3d n = normalFromRollPitch({support.roll, support.pitch});
   const Eigen::Vector3d c = map_->toLocal(Eigen::Vector3d(e.x, e.y, support.z)).cast<double>();
-  const double limit = params_.traversability.h_crit;
-  const double overhead = e.surf.z() - support.z + params_.surf.overhead_clearance;
-  std::size_t rigid = 0, below = 0;
-  // The points of PointCloudMap::cylinderQuery, visited in place.
   const Eigen::Vector3d& o = map_->origin();
   map_->local().forEachInRadius(static_cast<float>(e.x - o.x()), static_cast<float>(e.y - o.y()),
                                 static_cast<float>(params_.surf.radius), [&](const Eigen::Vector3f& p) {
                                   const Eigen::Vector3d d = p.cast<double>() - c;
-                                  const double height = d.z() + (n.x() * d.x() + n.y() * d.y()) / n.z();
-                                  if (height > overhead) return;
-                                  ++below;
-                                  rigid += height > limit;
+                                  f(d.z() + (n.x() * d.x() + n.y() * d.y()) / n.z());
                                 });
-  return below > 0 ? static_cast<double>(rigid) / static_cast<double>(below) : 0.0;
+}
+
+// The rigid fraction (the share of the disc's points more than h_crit above the S-Plane,
+// among those not overhead of the Surf-Plane) and EstimatorParameters::support_floor_rank's
+// bound, in one pass over the disc for the common case. When the rank-th lowest return lies
+// more than the margin below the S-Plane, the plane comes down to the margin above it; not
+// onto it: on bare ground the lowest returns are the noise's tail, and lowering the plane
+// onto them would bias it down by as much. On the generator's 16 m scenes at 5 cm that moved
+// 1.6% of the vegetated points' supports, mostly under vegetation deeper than the drive saw
+// (docs/accuracy.md); only then is the disc passed again, for the rigid share.
+void SPlaneEstimator::boundAndRigidFraction(TerrainEstimate& e) const {
+  const std::size_t rank = params_.support_floor_rank;
+  const double h_crit = params_.traversability.h_crit;
+  // Lowering the S-Plane lifts every height and the overhead limit alike.
+  const double overhead = e.surf.z() - e.support.z + params_.surf.overhead_clearance;
+  std::array<double, kMaxSupportFloorRank> lowest;  // ascending, the first `rank` used
+  lowest.fill(std::numeric_limits<double>::infinity());
+  std::size_t below = 0, rigid = 0, points = 0;
+  forEachDiscHeight(e, [&](double h) {
+    ++points;
+    if (h <= overhead) {
+      ++below;
+      rigid += h > h_crit;
+    }
+    if (rank == 0 || !(h < lowest[rank - 1])) return;
+    std::size_t k = rank - 1;
+    for (; k > 0 && lowest[k - 1] > h; --k) lowest[k] = lowest[k - 1];
+    lowest[k] = h;
+  });
+  const double margin = params_.support_floor_margin;
+  if (rank > 0 && points >= rank && lowest[rank - 1] < -margin) {
+    const double lowered = lowest[rank - 1] + margin;  // < 0
+    rigid = 0;
+    forEachDiscHeight(e, [&](double h) { rigid += h <= overhead && h > h_crit + lowered; });
+    e.support.z += lowered;
+  }
+  e.rigid_fraction = below > 0 ? static_cast<double>(rigid) / static_cast<double>(below) : 0.0;
 }
 
 // PUTN's view: the fitted plane is the ground. τ weighs the slope, the roughness of the

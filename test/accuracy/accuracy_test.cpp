@@ -51,11 +51,30 @@ TEST_P(AccuracyOnPreset, DepthTrendLowersTheHeightError) {
   EXPECT_LT(f.defaults.pe_near.rmse_z, f.flipped.pe_near.rmse_z);
 }
 
+// support_floor_rank (on by default) against the truth: bringing the support down to the
+// ground's own returns, where it sat above them, lowers the height error, near the drive and
+// far from it (garden most: its bushes are deeper than the drive's vegetation).
+TEST_P(AccuracyOnPreset, SupportFloorDoesNotRaiseTheHeightError) {
+  EstimatorParameters off;
+  off.support_floor_rank = 0;
+  const SceneAccuracy on = runScene(GetParam(), 1, EstimatorParameters{}), without = runScene(GetParam(), 1, off);
+  ASSERT_EQ(on.pe_far.points, without.pe_far.points);
+  std::cout << "  " << GetParam() << ": pe z RMSE far " << on.pe_far.rmse_z << " (without " << without.pe_far.rmse_z
+            << "), near " << on.pe_near.rmse_z << " (without " << without.pe_near.rmse_z << ") m\n";
+  EXPECT_LE(on.pe_far.rmse_z, without.pe_far.rmse_z);
+  EXPECT_LE(on.pe_near.rmse_z, without.pe_near.rmse_z);
+  EXPECT_EQ(on.pe_far.rmse_roll, without.pe_far.rmse_roll) << "the tilt is kept";
+}
+
 // tilt_trend (on by default) against the truth: the Surf-Plane's angles less the tilt its
 // density gradient predicts are closer to the true ground's far from the drive
-// (roll and pitch squared errors summed).
+// (roll and pitch squared errors summed). The ground bound (support_floor_rank) measures
+// heights across the fused plane's tilt, which alone lets the angles move a height: it is
+// off here, and it keeps the angles, so they are the defaults' either way.
 TEST_P(AccuracyOnPreset, TiltTrendLowersTheAngleError) {
-  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::tilt_trend);
+  EstimatorParameters no_bound;
+  no_bound.support_floor_rank = 0;
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::tilt_trend, no_bound);
   const auto sq = [](double v) { return v * v; };
   EXPECT_LT(sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch),
             sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch));
@@ -89,6 +108,7 @@ TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
   paper_surf.surf.refine_sigmas = 0.0;
   paper_surf.surf.tilt_radius_factor = 1.0;
   paper_surf.tilt_trend = false;
+  paper_surf.support_floor_rank = 0;  // it measures heights across the fused tilt (above)
   const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::calibrate_angles, paper_surf);
   const auto sq = [](double v) { return v * v; };
   EXPECT_LT(sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch),

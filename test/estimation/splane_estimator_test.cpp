@@ -95,6 +95,47 @@ TEST_F(SPlaneEstimatorTest, TrunkAndItsSurroundingsAreObstacles) {
   }
 }
 
+// The field with a hollow away from the drive, its floor 0.1 m below the field's plane and
+// under vegetation whose tops stand 0.35 m above that floor; one cell in four has its return
+// from the floor instead (as many returns as in the grass, so the depth trend in the point
+// count sees no difference). The drive knows neither the hollow nor the depth, and the
+// fused support stays inside the layer; the floor's returns bring it down to the margin
+// above them.
+TEST(SPlaneEstimatorGround, TheSupportIsNoHigherThanTheGroundsOwnReturns) {
+  const Eigen::Vector2d hollow(6.0, 1.2);
+  const auto inHollow = [&](double x, double y) { return (Eigen::Vector2d(x, y) - hollow).norm() < 0.5; };
+  const auto floorAt = [&](double x, double y) { return ground(x) - (inHollow(x, y) ? 0.1 : 0.0); };
+  std::vector<Eigen::Vector3d> pts;
+  std::uint64_t seed = 23;
+  for (int i = 0; i <= 500; ++i) {
+    for (int j = 0; j <= 250; ++j) {
+      const double x = 0.02 * i, y = -2.0 + 0.02 * j;
+      const bool deep = inHollow(x, y), seen = deep && i % 2 == 0 && j % 2 == 0;  // the floor through a gap
+      const double top = floorAt(x, y) + (seen ? 0.0 : deep ? 0.35 : x >= 3.0 ? kGrass : 0.0);
+      pts.emplace_back(x, y, top + 0.01 * test::gaussian(seed));
+    }
+  }
+  const auto map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(pts));
+  EstimatorParameters off = parameters(EstimatorMode::kPe);
+  off.support_floor_rank = 0;
+  const SPlaneEstimator bounded(map, drive(0.5, 9.0), parameters(EstimatorMode::kPe)), unbounded(map, drive(0.5, 9.0), off);
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.15, -0.1), Eigen::Vector2d(-0.1, 0.15)}) {
+    const Eigen::Vector2d q = hollow + d;
+    const TerrainEstimate e = bounded.estimate(q.x(), q.y()), u = unbounded.estimate(q.x(), q.y());
+    ASSERT_TRUE(e.has_surface && u.has_surface);
+    const double floor = floorAt(q.x(), q.y());
+    EXPECT_GT(u.support.z - floor, 0.06) << "the case this guards against: the support inside the layer";
+    EXPECT_NEAR(e.support.z, floor, 0.03) << q.transpose();  // the margin above the floor's returns
+    EXPECT_EQ(e.support.roll, u.support.roll);             // the tilt is kept
+    EXPECT_GT(e.vegetation_height, u.vegetation_height + 0.04);
+  }
+  // Where the ground is hidden (the 0.15 m grass, tops only) and on bare ground nothing moves.
+  for (const double x : {1.5, 4.0, 5.0, 8.5}) {
+    const TerrainEstimate e = bounded.estimate(x, -1.0), u = unbounded.estimate(x, -1.0);
+    EXPECT_EQ(e.support.z, u.support.z) << x;
+  }
+}
+
 TEST_F(SPlaneEstimatorTest, ProprioceptionOnlySeesNoTrunk) {
   const SPlaneEstimator pro(nullptr, drive(0.5, 9.0), parameters(EstimatorMode::kPro));
   const TerrainEstimate e = pro.estimate(kTrunk.x(), kTrunk.y());

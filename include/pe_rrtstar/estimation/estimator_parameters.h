@@ -25,6 +25,9 @@ enum class EstimatorMode {
 EstimatorMode parseEstimatorMode(const std::string& name);
 const char* estimatorModeName(EstimatorMode mode);
 
+/// The largest EstimatorParameters::support_floor_rank.
+inline constexpr std::size_t kMaxSupportFloorRank = 16;
+
 /// The estimator's parameters. Units: metres, radians.
 struct EstimatorParameters {
   EstimatorMode mode = EstimatorMode::kPe;
@@ -50,6 +53,15 @@ struct EstimatorParameters {
   /// angles: where vegetation grows taller across the disc, its top is tilted against the
   /// ground (docs/accuracy.md).
   bool tilt_trend = true;
+  /// pe mode: the ground is no higher than its own returns. Under vegetation deeper than the
+  /// drive saw, the fused S-Plane can sit inside the layer while returns from the ground lie
+  /// below it: when the support_floor_rank-th lowest return of the plane's disc (heights
+  /// along the vertical) lies more than support_floor_margin below the S-Plane, the plane
+  /// comes down, tilt kept, to support_floor_margin above it. The rank leaves up to
+  /// rank − 1 stray returns below the ground (multipath) without effect; the margin keeps
+  /// bare ground's noise from moving it. 0 turns it off (docs/accuracy.md).
+  std::size_t support_floor_rank = 3;  ///< At most kMaxSupportFloorRank.
+  double support_floor_margin = 0.03;  ///< m; about twice the S-Plane's height noise.
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing

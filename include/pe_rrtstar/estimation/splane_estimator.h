@@ -57,7 +57,9 @@ class SPlaneEstimator : public TerrainEstimator {
   TerrainEstimate computePe(double x, double y) const;
   TerrainEstimate computePf(double x, double y) const;
   TerrainEstimate computePro(double x, double y) const;
-  double rigidFraction(const TerrainEstimate& e) const;
+  template <class F>
+  void forEachDiscHeight(const TerrainEstimate& e, F&& f) const;
+  void boundAndRigidFraction(TerrainEstimate& e) const;
   PlaneEstimate proWithMapPrior(double x, double y) const;
 
   std::shared_ptr<const PointCloudMap> map_;
