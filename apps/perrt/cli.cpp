@@ -50,13 +50,13 @@ void requireCreatableDirectory(const std::string& what, const std::string& dir) 
   };
   if (dir.empty()) fail(dir, "is empty");
   std::error_code ec;
-  fs::path at = fs::absolute(dir, ec);
+  const fs::path target = fs::absolute(dir, ec);
   if (ec) fail(dir, "cannot be resolved: " + ec.message());
   // The directory itself, or the nearest of its parents that exists.
+  fs::path at = target;
   while (!fs::exists(at, ec) && at.has_relative_path()) at = at.parent_path();
   if (!fs::is_directory(at, ec)) fail(at, "exists and is not a directory");
-  const bool exists_already = at == fs::absolute(dir, ec);
-  if (!exists_already && ::access(at.c_str(), W_OK | X_OK) != 0)
+  if (at != target && ::access(at.c_str(), W_OK | X_OK) != 0)
     fail(at, "is not a directory this user may create entries in");
 }
 

@@ -176,7 +176,7 @@ void EstimatorParameters::validate() const {
   require(support_floor_margin >= 0.0 && std::isfinite(support_floor_margin), "support_floor_margin",
           support_floor_margin, "must be finite and >= 0 m");
   require(support_floor_rank <= kMaxSupportFloorRank, "support_floor_rank", static_cast<double>(support_floor_rank),
-          "must be at most 16 (0: off)");
+          ("must be at most " + std::to_string(kMaxSupportFloorRank) + " (0: off)").c_str());
 }
 
 }  // namespace pe_rrtstar

@@ -188,9 +188,8 @@ void SPlaneEstimator::boundAndRigidFraction(TerrainEstimate& e) const {
   const double overhead = e.surf.z() - e.support.z + params_.surf.overhead_clearance;
   std::array<double, kMaxSupportFloorRank> lowest;  // ascending, the first `rank` used
   lowest.fill(std::numeric_limits<double>::infinity());
-  std::size_t below = 0, rigid = 0, points = 0;
+  std::size_t below = 0, rigid = 0;
   forEachDiscHeight(e, [&](double h) {
-    ++points;
     if (h <= overhead) {
       ++below;
       rigid += h > h_crit;
@@ -201,7 +200,8 @@ void SPlaneEstimator::boundAndRigidFraction(TerrainEstimate& e) const {
     lowest[k] = h;
   });
   const double margin = params_.support_floor_margin;
-  if (rank > 0 && points >= rank && lowest[rank - 1] < -margin) {
+  // Fewer than `rank` points leave lowest[rank - 1] infinite: no bound.
+  if (rank > 0 && lowest[rank - 1] < -margin) {
     const double lowered = lowest[rank - 1] + margin;  // < 0
     rigid = 0;
     forEachDiscHeight(e, [&](double h) { rigid += h <= overhead && h > h_crit + lowered; });
