@@ -4,6 +4,7 @@
 #include "workspace_pool.h"
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/lowest.h"
 #include "pe_rrtstar/estimation/fusion.h"
 #include "pe_rrtstar/plane/orientation.h"
 
@@ -194,10 +195,7 @@ void SPlaneEstimator::boundAndRigidFraction(TerrainEstimate& e) const {
       ++below;
       rigid += h > h_crit;
     }
-    if (rank == 0 || !(h < lowest[rank - 1])) return;
-    std::size_t k = rank - 1;
-    for (; k > 0 && lowest[k - 1] > h; --k) lowest[k] = lowest[k - 1];
-    lowest[k] = h;
+    if (rank > 0) offerLowest(lowest.data(), rank, h);
   });
   const double margin = params_.support_floor_margin;
   // Fewer than `rank` points leave lowest[rank - 1] infinite: no bound.

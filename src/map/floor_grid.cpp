@@ -1,6 +1,7 @@
 #include "pe_rrtstar/map/floor_grid.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/lowest.h"
 
 #include <algorithm>
 #include <array>
@@ -24,13 +25,6 @@ Lowest noneYet() {
   Lowest l;
   l.fill(std::numeric_limits<float>::infinity());
   return l;
-}
-
-void insert(Lowest& l, float z) {
-  if (!(z < l.back())) return;
-  std::size_t i = kLowest - 1;
-  for (; i > 0 && l[i - 1] > z; --i) l[i] = l[i - 1];
-  l[i] = z;
 }
 
 // The kLowest lowest of two such lists: those of their union.
@@ -83,7 +77,7 @@ FloorGrid::FloorGrid(const GridIndex2D& points, double window) : window_(window)
   for (const auto& p : points.points()) {
     const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x() - lower_.x()) * inv_cell_), 0, nx_ - 1);
     const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y() - lower_.y()) * inv_cell_), 0, ny_ - 1);
-    insert(lowest[static_cast<std::size_t>(iy * nx_ + ix)], p.z());
+    offerLowest(lowest[static_cast<std::size_t>(iy * nx_ + ix)].data(), kLowest, p.z());
   }
   lowestAlong(lowest, nx_, ny_, true);
   lowestAlong(lowest, nx_, ny_, false);
