@@ -103,6 +103,7 @@ struct Sample {
   std::unique_ptr<SurfPlaneFitter> truth;          // of *reference
   std::unique_ptr<const PmfGround> pmf;            // PMF's ground points of `full`
   std::unique_ptr<SurfPlaneFitter> pmf_fit;        // of pmf->map
+  std::unique_ptr<const SPlaneEstimator> pe;       // the defaults for airborne data, no floor
   std::vector<Eigen::Vector2d> queries;  // where the full cloud stands >= 0.5 m above the ground
   std::vector<double> truth_z;
 };
@@ -129,6 +130,7 @@ Sample load(const std::string& dir, const std::string& name) {
   s.drive = simulatedDrive(*s.truth, a, b);
   s.pmf = std::make_unique<const PmfGround>(*s.full);
   s.pmf_fit = std::make_unique<SurfPlaneFitter>(s.pmf->map, airborneSurf());
+  s.pe = std::make_unique<const SPlaneEstimator>(s.full, s.drive, airborneEstimator(airborneSurf()));
   const SurfPlaneFitter surface(*s.full, airborneSurf());
   for (double x = lo.x() + 5; x < hi.x() - 5; x += 3.0)
     for (double y = lo.y() + 5; y < hi.y() - 5; y += 3.0) {
@@ -184,21 +186,19 @@ std::pair<std::size_t, std::vector<std::string>> errors(const Sample& s, const s
 
 void compare(const Sample& s) {
   EstimatorParameters p = airborneEstimator(airborneSurf());
-  const SPlaneEstimator pe(s.full, s.drive, p);
   p.mode = EstimatorMode::kPf;
   const SPlaneEstimator pf(s.full, s.drive, p);
-  const auto [n, e] = errors(s, {heightOf(pe), heightOf(pf), heightOf(*s.pmf_fit)});
+  const auto [n, e] = errors(s, {heightOf(*s.pe), heightOf(pf), heightOf(*s.pmf_fit)});
   std::printf("| %s | %zu | %zu | %s | %s | %s |\n", s.name.c_str(), s.drive.size(), n, e[0].c_str(), e[1].c_str(),
               e[2].c_str());
 }
 
 // pe with the floor on, against pe without it and PMF on the points where it has a surface.
 void floorSweep(const Sample& s) {
-  const SPlaneEstimator plain(s.full, s.drive, airborneEstimator(airborneSurf()));
   for (const double window : {5.0, 10.0, 20.0}) {
     for (const double overhead : {1.0, 2.0, 4.0}) {
       const SPlaneEstimator floored(s.full, s.drive, airborneEstimator(airborneSurfWithFloor(window, overhead)));
-      const auto [n, e] = errors(s, {heightOf(floored), heightOf(plain), heightOf(*s.pmf_fit)});
+      const auto [n, e] = errors(s, {heightOf(floored), heightOf(*s.pe), heightOf(*s.pmf_fit)});
       std::printf("| %s | %.0f | %.0f | %zu of %zu | %s | %s | %s |\n", s.name.c_str(), window, overhead, n,
                   s.queries.size(), e[0].c_str(), e[1].c_str(), e[2].c_str());
     }
