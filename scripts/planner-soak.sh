@@ -12,8 +12,11 @@
 # Counts, without failing (issue 6's safety, reported for the record):
 #  - runs with no exact path within TIME_LIMIT (listed NOT EXACT with how many points of the
 #    goal region pass the checks at the end, report.json's goal_region: none means the
-#    region is closed to every path; or NO PATH when the planner wrote no report), and exact runs planned from an escaped start (START ESCAPE:
-#    the start failed the checks, [problem] start_escape);
+#    region is closed to every path; or NO PATH, with the planner's last line, when it wrote
+#    no report), and exact runs planned from an escaped start (START ESCAPE: the start
+#    failed the checks, [problem] start_escape);
+#  - runs skipped because the generator refused their scene (NO SCENE, with its message:
+#    e.g. no drivable drive on a small, cluttered scene);
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
 #    closer to the path than SOAK_ROBOT_RADIUS (default 0.3 m: half the robot's 0.4 m width
 #    plus the body check's 0.1 m padding, the strip its padded box sweeps), the vegetation
@@ -44,15 +47,20 @@ for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
-crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0 escapes=0
+crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0 escapes=0 skipped=0
 for ((i = 0; i < runs; ++i)); do
   preset="${presets[$((i % ${#presets[@]}))]}"
   scene_seed=$((first_scene + (i / ${#presets[@]}) % scenes))
   p="$preset-$scene_seed"
   seed=$((i + 1))
+  if [ -f "$work/$p.refused" ]; then skipped=$((skipped + 1)); continue; fi
   if [ ! -d "$work/$p" ]; then
-    "$perrt" scene --preset "$preset" --seed "$scene_seed" "${scene_args[@]}" --out "$work/$p" >/dev/null 2>&1 ||
-      { echo "cannot generate $preset with scene seed $scene_seed" >&2; exit 1; }
+    # The generator may refuse a seed (e.g. no drivable drive on a small, cluttered scene):
+    # its runs are skipped and counted, the soak goes on.
+    if ! "$perrt" scene --preset "$preset" --seed "$scene_seed" "${scene_args[@]}" --out "$work/$p" >/dev/null 2>"$work/log"; then
+      echo "NO SCENE: $p: $(tail -1 "$work/log")"; touch "$work/$p.refused"; rm -rf "$work/$p"
+      skipped=$((skipped + 1)); continue
+    fi
   fi
   out="$work/run$i"
   "$perrt" plan "$work/$p/scene.cfg" --quiet --set planner.time_limit="$limit" --set planner.seed="$seed" \
@@ -61,7 +69,7 @@ for ((i = 0; i < runs; ++i)); do
   if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then
     echo "CRASH: $p seed $seed exit $rc"; tail -5 "$work/log"; crashes=$((crashes + 1)); continue
   fi
-  [ -f "$out/report.json" ] || { echo "NO PATH: $p seed $seed"; failed=$((failed + 1)); continue; }
+  [ -f "$out/report.json" ] || { echo "NO PATH: $p seed $seed: $(tail -1 "$work/log")"; failed=$((failed + 1)); continue; }
   verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
 import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
@@ -164,6 +172,6 @@ PY
   esac
   rm -rf "$out"
 done
-echo "runs $runs: exact $exact (from an escaped start $escapes), not exact $failed, crashes $crashes, invalid exact paths $bad;" \
+echo "runs $runs (skipped for want of a scene $skipped): exact $exact (from an escaped start $escapes), not exact $failed, crashes $crashes, invalid exact paths $bad;" \
   "unsafe against the ground truth $unsafe, tau >= 1 only between check points $between"
 [ $crashes -eq 0 ] && [ $bad -eq 0 ]
