@@ -256,6 +256,8 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
   body.rise_across = robot.rise_across;
   body.flank_reach = robot.flank_reach;
   body.flank_height = robot.flank_height;
+  body.step_height = robot.step_height;
+  body.map_resolution = parameters.map_resolution;
   body.h_crit = parameters.traversability.h_crit;
   body.s_crit = parameters.traversability.s_crit;
   return body;

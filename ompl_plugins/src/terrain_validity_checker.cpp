@@ -13,7 +13,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
+#include <bitset>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -56,6 +59,12 @@ void RobotBodyOptions::validate() const {
   if (!(flank_height >= 0.0 && flank_height < h_crit))
     throw InputError("robot body: flank_height must lie in [0, h_crit) m (got " + std::to_string(flank_height) +
                      ", h_crit " + std::to_string(h_crit) + ")");
+  if (!(step_height > 0.0))
+    throw InputError("robot body: step_height must be > 0 m (h_crit or more: off; got " + std::to_string(step_height) +
+                     ")");
+  if (!(map_resolution > 0.0) || !std::isfinite(map_resolution))
+    throw InputError("robot body: map_resolution must be finite and > 0 m (got " + std::to_string(map_resolution) +
+                     ")");
   if (yaw_samples == 0) throw InputError("robot body: yaw_samples must be >= 1 (got 0)");
 }
 
@@ -75,6 +84,11 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
   if (body_.flank_reach > 0.0 && checksBody()) solid_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->size());
+  columns_per_metre_ = 1.0 / body_.map_resolution;
+  if (body_.step_height < body_.h_crit && checksBody()) {
+    layer_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->size());
+    layer_cells_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->local().cellCount());
+  }
 }
 
 bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
@@ -140,6 +154,50 @@ namespace {
 // than kSolidDrop below it, metres: vegetation scatters its returns in depth, and a
 // trunk's own returns run down beside its surface (its columns need no flank).
 constexpr double kSolidRadius = 0.1, kSolidDrop = 0.1;
+// A point lies in a single surface layer when, among the returns within kLayerRadius map
+// cells of it horizontally and kLayerDepth metres of its height, there are at most
+// kLayerReturnsPerColumn per occupied column of the map's grid (map_resolution, aligned
+// with the input frame, as a voxel filter's grid is), and the occupied columns cover at
+// least kLayerCoverage of the disc: a surface has one return a column, vegetation at step
+// height two or more (2.5 in the generator's grass of 0.15 m, docs/scenes.md), and a stray return
+// covers nothing around it. First, and memoised per index cell, all the cell's own
+// returns must hold no more than kLayerReturnsPerColumn a column: inside vegetation, whose
+// columns hold its returns and those under it, every point is ruled out at once.
+constexpr double kLayerRadius = 4.0, kLayerDepth = 0.1, kLayerReturnsPerColumn = 1.5, kLayerCoverage = 0.5;
+
+// The distinct columns among those added, counted in a bitset over the columns within
+// kSpan of the first one added; columns farther out share the edge's bits, which can only
+// count fewer (a disc of kLayerRadius and an index cell of the usual 16 returns lie well
+// within it).
+class ColumnSet {
+ public:
+  void add(const std::array<std::int64_t, 2>& column) {
+    if (empty_) {
+      reference_ = column;
+      empty_ = false;
+    }
+    const std::int64_t dx = std::clamp<std::int64_t>(column[0] - reference_[0], -kSpan, kSpan);
+    const std::int64_t dy = std::clamp<std::int64_t>(column[1] - reference_[1], -kSpan, kSpan);
+    bits_.set(static_cast<std::size_t>((dy + kSpan) * (2 * kSpan + 1) + dx + kSpan));
+  }
+  std::size_t count() const { return bits_.count(); }
+
+ private:
+  static constexpr std::int64_t kSpan = 16;
+  std::bitset<(2 * kSpan + 1) * (2 * kSpan + 1)> bits_;
+  std::array<std::int64_t, 2> reference_{};
+  bool empty_ = true;
+};
+
+// The memoised fact `known` about a point (0: not yet known, 1: true, 2: false), computed
+// by `compute` the first time; the same from any thread.
+template <class Compute>
+bool memoised(std::atomic<std::uint8_t>& known, Compute&& compute) {
+  if (const std::uint8_t v = known.load(std::memory_order_relaxed); v != 0) return v == 1;
+  const bool fact = compute();
+  known.store(fact ? 1 : 2, std::memory_order_relaxed);
+  return fact;
+}
 }  // namespace
 
 // Filters the map's points in place (no copy of the candidates) and, in each grid cell,
@@ -159,19 +217,33 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const double top = body_.height + body_.point_radius;
   // Only the points that may stand between `lowest` and the body's top above the S-Plane
   // (margins for the frame change's rounding).
-  const auto scan = [&](double r, double lowest, auto&& g) {
+  // `lowest_of_cell(cell)` (no lower than `lowest`): the height above which the cell's
+  // points may count.
+  const auto scan = [&](double r, double lowest, auto&& lowest_of_cell, auto&& g) {
     // The same local-frame query as PointCloudMap::cylinderQuery.
-    map_->local().forEachInRadiusNearPlane(static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()),
-                                           static_cast<float>(r), local_centre, n, lowest - 1e-6, top + 1e-6,
-                                           [&](const Eigen::Vector3f& local) {
-                                             const Eigen::Vector3d p = map_->toInput(local);
-                                             g(local, p, n.dot(p - centre));  // height above the S-Plane
-                                           });
+    map_->local().forEachInRadiusNearPlaneByCell(
+        static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()), static_cast<float>(r),
+        local_centre, n, lowest - 1e-6, [&](std::size_t cell) { return lowest_of_cell(cell) - 1e-6; }, top + 1e-6,
+        [&](const Eigen::Vector3f& local) {
+          const Eigen::Vector3d p = map_->toInput(local);
+          g(local, p, n.dot(p - centre));  // height above the S-Plane
+        });
+  };
+  const Eigen::Vector3f* const first = map_->local().points().data();
+  // A rigid top: above h_crit, or a step's single surface layer above step_height (only in
+  // cells that may hold one: inside vegetation the band below h_crit is not even read).
+  const bool steps = checksSteps();
+  const double step = steps ? std::min(body_.step_height, body_.h_crit) : body_.h_crit;
+  const auto topFloor = [&](std::size_t cell) { return steps && layerCell(cell) ? step : body_.h_crit; };
+  const auto rigidTop = [&](const Eigen::Vector3f& local, double h) {
+    if (!(h < top)) return false;
+    if (h > body_.h_crit) return true;
+    return steps && h > step && layerPoint(static_cast<std::size_t>(&local - first));
   };
   const double reach = body_.flank_reach;
   if (!(reach > 0.0)) {
-    scan(radius, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
-      if (h > body_.h_crit && h < top) f(local, p);
+    scan(radius, step, topFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+      if (rigidTop(local, h)) f(local, p);
     });
     return;
   }
@@ -183,15 +255,14 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     return dx * dx + dy * dy <= r2;
   };
   std::vector<const Eigen::Vector3f*> tops;  // into the map's points
-  scan(radius + reach, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
-    if (!(h > body_.h_crit && h < top)) return;
+  scan(radius + reach, step, topFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+    if (!rigidTop(local, h)) return;
     tops.push_back(&local);
     if (inside(local)) f(local, p);
   });
   if (tops.empty()) return;
   // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
   // this ends the query.
-  const Eigen::Vector3f* const first = map_->local().points().data();
   tops.erase(std::remove_if(tops.begin(), tops.end(),
                             [&](const Eigen::Vector3f* t) { return !solidPoint(static_cast<std::size_t>(t - first)); }),
              tops.end());
@@ -208,29 +279,67 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     return false;
   };
   // The scan of `radius` itself keeps only the disc's points (inside()'s test).
-  scan(radius, body_.flank_height, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
-    if (h > body_.flank_height && h <= body_.h_crit && nearTop(local)) f(local, p);
+  const auto flankFloor = [&](std::size_t) { return body_.flank_height; };
+  scan(radius, body_.flank_height, flankFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+    // A step's own points inside the disc were passed on by the first scan.
+    if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && nearTop(local)) f(local, p);
   });
 }
 
 // Each cell's points are stored highest first: walking a span backwards meets the deepest
 // returns first, which in vegetation ends the walk early.
 bool TerrainValidityChecker::solidPoint(std::size_t i) const {
-  std::atomic<std::uint8_t>& known = solid_[i];
-  if (const std::uint8_t v = known.load(std::memory_order_relaxed); v != 0) return v == 1;
-  const Eigen::Vector3f& t = map_->local().points()[i];
-  const float rho = static_cast<float>(kSolidRadius), rho2 = rho * rho;
-  const float below = t.z() - static_cast<float>(kSolidDrop);
-  bool deeper = false;
-  map_->local().forEachRowSpan(t.x(), t.y(), rho, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
-    for (const Eigen::Vector3f* q = end; q != begin && !deeper;) {
-      --q;
-      const float dx = q->x() - t.x(), dy = q->y() - t.y();
-      deeper = q->z() < below && dx * dx + dy * dy <= rho2;
-    }
+  return memoised(solid_[i], [&] {
+    const Eigen::Vector3f& t = map_->local().points()[i];
+    const float rho = static_cast<float>(kSolidRadius), rho2 = rho * rho;
+    const float below = t.z() - static_cast<float>(kSolidDrop);
+    bool deeper = false;
+    map_->local().forEachRowSpan(t.x(), t.y(), rho, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
+      for (const Eigen::Vector3f* q = end; q != begin && !deeper;) {
+        --q;
+        const float dx = q->x() - t.x(), dy = q->y() - t.y();
+        deeper = q->z() < below && dx * dx + dy * dy <= rho2;
+      }
+    });
+    return !deeper;
   });
-  known.store(deeper ? 2 : 1, std::memory_order_relaxed);  // the same from any thread
-  return !deeper;
+}
+
+std::array<std::int64_t, 2> TerrainValidityChecker::columnOf(const Eigen::Vector3f& local) const {
+  const Eigen::Vector3d& o = map_->origin();
+  return {static_cast<std::int64_t>(std::floor((static_cast<double>(local.x()) + o.x()) * columns_per_metre_)),
+          static_cast<std::int64_t>(std::floor((static_cast<double>(local.y()) + o.y()) * columns_per_metre_))};
+}
+
+bool TerrainValidityChecker::layerCell(std::size_t c) const {
+  return memoised(layer_cells_[c], [&] {
+    const GridIndex2D& index = map_->local();
+    ColumnSet occupied;
+    std::for_each(index.cellBegin(c), index.cellEnd(c), [&](const Eigen::Vector3f& p) { occupied.add(columnOf(p)); });
+    const auto returns = static_cast<double>(index.cellEnd(c) - index.cellBegin(c));
+    return returns <= kLayerReturnsPerColumn * static_cast<double>(occupied.count());
+  });
+}
+
+bool TerrainValidityChecker::layerPoint(std::size_t i) const {
+  return memoised(layer_[i], [&] {
+    const GridIndex2D& index = map_->local();
+    const Eigen::Vector3f& t = index.points()[i];
+    if (!layerCell(index.cellOf(t.x(), t.y()))) return false;
+    ColumnSet occupied;
+    occupied.add(columnOf(t));
+    std::size_t returns = 0;
+    const float depth = static_cast<float>(kLayerDepth);
+    index.forEachInRadius(t.x(), t.y(), static_cast<float>(kLayerRadius * body_.map_resolution),
+                          [&](const Eigen::Vector3f& q) {
+                            if (!(std::abs(q.z() - t.z()) <= depth)) return;
+                            occupied.add(columnOf(q));
+                            ++returns;
+                          });
+    const auto columns = static_cast<double>(occupied.count());
+    return columns >= kLayerCoverage * kPi * kLayerRadius * kLayerRadius &&
+           static_cast<double>(returns) <= kLayerReturnsPerColumn * columns;
+  });
 }
 
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {

@@ -74,6 +74,12 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).robot.flank_reach, 0.2);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.flank_reach=0"}).robot.flank_reach, 0.0);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.flank_height=0.08"}).robot.flank_height, 0.08);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).robot.step_height, 0.15);
+  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.step_height=0.3"}).robot.step_height, 0.3);
+  for (const char* kv : {"robot.step_height=0", "robot.step_height=nan"}) {
+    const std::string e = errorOf(path, {kv});
+    EXPECT_NE(e.find("step_height"), std::string::npos) << kv << ": " << e;
+  }
   for (const char* kv : {"robot.flank_reach=-0.1", "robot.flank_reach=nan", "robot.flank_height=-1"}) {
     const std::string e = errorOf(path, {kv});
     EXPECT_NE(e.find(std::string(kv).substr(6, 11)), std::string::npos) << kv << ": " << e;

@@ -235,6 +235,41 @@ TEST(GridIndex2D, QueryNearAPlaneFindsTheBandInTheIndexOrder) {
   EXPECT_EQ(kept, all);
 }
 
+// forEachInRadiusNearPlaneByCell: each cell's band starts at its own height, and cellOf,
+// cellBegin and cellEnd name the cells the points were sorted into. Odd cells (by index)
+// take the band from 0.1 m, even ones from 0.3 m: the points found are brute force's, and
+// on a level plane none below its cell's floor is visited.
+TEST(GridIndex2D, QueryNearAPlaneTakesEachCellsOwnFloor) {
+  SplitMix64 rng(29);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 20000; ++i)
+    pts.emplace_back(static_cast<float>(rng.uniform() * 4.0), static_cast<float>(rng.uniform() * 4.0),
+                     static_cast<float>(0.5 * rng.uniform()));
+  const GridIndex2D index(pts, 0.1);
+  std::size_t points_in_cells = 0;
+  for (std::size_t c = 0; c < index.cellCount(); ++c)
+    for (const Eigen::Vector3f* p = index.cellBegin(c); p != index.cellEnd(c); ++p, ++points_in_cells)
+      ASSERT_EQ(index.cellOf(p->x(), p->y()), c);
+  EXPECT_EQ(points_in_cells, pts.size());
+  const auto lowest = [](std::size_t cell) { return cell % 2 == 1 ? 0.1 : 0.3; };
+  const Eigen::Vector3d c(2.0, 2.0, 0.0), n = Eigen::Vector3d::UnitZ();
+  for (int q = 0; q < 50; ++q) {
+    const float x = static_cast<float>(0.5 + 3.0 * rng.uniform()), y = static_cast<float>(0.5 + 3.0 * rng.uniform());
+    std::vector<Eigen::Vector3f> want, got;
+    index.forEachInRadius(x, y, 0.4f, [&](const Eigen::Vector3f& p) {
+      if (p.z() >= lowest(index.cellOf(p.x(), p.y())) && p.z() < 0.45) want.push_back(p);
+    });
+    std::size_t below = 0;  // visited under its cell's floor: on a level plane, none
+    index.forEachInRadiusNearPlaneByCell(x, y, 0.4f, c, n, 0.1, lowest, 0.45, [&](const Eigen::Vector3f& p) {
+      below += p.z() < lowest(index.cellOf(p.x(), p.y())) - 1e-6;
+      if (p.z() >= lowest(index.cellOf(p.x(), p.y())) && p.z() < 0.45) got.push_back(p);
+    });
+    EXPECT_EQ(below, 0u);
+    ASSERT_EQ(got, want) << "query (" << x << ", " << y << ")";
+    EXPECT_FALSE(want.empty());
+  }
+}
+
 TEST(GridIndex2D, PointsOfACellAreHighestFirst) {
   const auto pts = randomPoints(5000, 3.0f, 2);
   const GridIndex2D index(pts, 0.3);

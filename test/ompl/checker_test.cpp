@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/config/plan_config.h"
+#include "pe_rrtstar/estimation/estimator_parameters.h"
 #include "pe_rrtstar/estimation/traversability.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
@@ -700,6 +701,7 @@ class FlankChecker : public ::testing::Test {
     ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
     body.flank_reach = reach;
     body.flank_height = 0.05;
+    body.step_height = body.h_crit;  // flanks of what stands above h_crit only (steps: StepChecker)
     return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
   }
   ompl::base::ScopedState<> state(double x, double y) const {
@@ -744,17 +746,25 @@ TEST_F(FlankChecker, ReturnsNearASolidTopCountOnlyAboveFlankHeightAndWithinReach
   }
 }
 
+// That a checker with `body` over `map` is refused with an InputError naming `field`.
+void expectRejected(const ompl::base::SpaceInformationPtr& si, const std::shared_ptr<test::AnalyticTerrain>& terrain,
+                    const std::shared_ptr<PointCloudMap>& map, const ompl_layer::RobotBodyOptions& body,
+                    const std::string& field, const std::string& what) {
+  try {
+    TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+    ADD_FAILURE() << "accepted " << field << " (" << what << ")";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(FlankChecker, BadFlankOptionsAreRejectedByName) {
   const auto rejects = [&](double reach, double height, const std::string& field) {
     ompl_layer::RobotBodyOptions body;
     body.flank_reach = reach;
     body.flank_height = height;
-    try {
-      TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
-      ADD_FAILURE() << "accepted " << field << " (reach " << reach << ", height " << height << ")";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    expectRejected(si, terrain, map, body, field,
+                   "reach " + std::to_string(reach) + ", height " + std::to_string(height));
   };
   rejects(-0.1, 0.05, "flank_reach");
   rejects(std::nan(""), 0.05, "flank_reach");
@@ -776,6 +786,97 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.rise_across, robot.rise_across);
   EXPECT_EQ(body.flank_reach, robot.flank_reach);
   EXPECT_EQ(body.flank_height, robot.flank_height);
+  EXPECT_EQ(body.step_height, robot.step_height);
+  EXPECT_EQ(body.map_resolution, EstimatorParameters{}.map_resolution);
+}
+
+// A level 2 cm map, points at the cells' centres, with
+// - a low rock at (1.2, 2): a dome of radius 0.35 m and height 0.22 m (below h_crit), one
+//   return a column and none under it, as the LiDAR sees a stone;
+// - grass as tall at (2.8, 2): a disc of radius 0.35 m whose columns hold three returns,
+//   at 0.22, 0.20 and 0.16 m, as vegetation scatters them through its depth.
+class StepChecker : public ::testing::Test {
+ protected:
+  StepChecker() {
+    std::vector<Eigen::Vector3d> pts;
+    const double res = 0.02;
+    for (int i = 0; i < 200; ++i)
+      for (int j = 0; j < 200; ++j) {
+        const double x = (i + 0.5) * res, y = (j + 0.5) * res;
+        const double rock = std::hypot(x - 1.2, y - 2.0), grass = std::hypot(x - 2.8, y - 2.0);
+        if (rock < kRadius) {
+          pts.emplace_back(x, y, kHeight * std::sqrt(1.0 - rock * rock / (kRadius * kRadius)));
+        } else if (grass < kRadius) {
+          for (const double z : {kHeight, 0.20, 0.16}) pts.emplace_back(x, y, z);
+        } else {
+          pts.emplace_back(x, y, 0.0);
+        }
+      }
+    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+    terrain->lo = {0.0, 0.0};
+    terrain->hi = {4.0, 4.0};
+    terrain->gx = 0.0;
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 4.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+  }
+  TerrainValidityChecker checker(double step_height, double flank_reach = 0.2) const {
+    ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
+    body.step_height = step_height;
+    body.flank_reach = flank_reach;
+    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  }
+  bool valid(const TerrainValidityChecker& c, double x, double y) const {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    s[0] = x;
+    s[1] = y;
+    return c.isValid(s.get(), 0.0);  // heading along x: the box's width along y
+  }
+  static constexpr double kRadius = 0.35, kHeight = 0.22;
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<PointCloudMap> map;
+  ompl::base::SpaceInformationPtr si;
+};
+
+// Side-on 0.5 m from the centre the padded box's edge is 0.2 m from it, where the rock
+// stands 0.18 m high: rigid with steps (with or without its flank), passable as grass
+// without them; the grass is passable either way. At 0.66 m the box clears the rock and its
+// rim (0.05 m high 0.34 m out).
+TEST_F(StepChecker, ALowRockIsRigidAndGrassAsTallIsNot) {
+  const TerrainValidityChecker steps = checker(0.15), bare_steps = checker(0.15, 0.0), off = checker(0.3);
+  EXPECT_FALSE(valid(steps, 1.2, 2.5));
+  EXPECT_FALSE(valid(bare_steps, 1.2, 2.5));
+  EXPECT_TRUE(valid(off, 1.2, 2.5));
+  EXPECT_TRUE(valid(steps, 1.2, 2.66));
+  for (const TerrainValidityChecker* c : {&steps, &bare_steps, &off}) {
+    EXPECT_TRUE(valid(*c, 2.8, 2.5));
+    EXPECT_TRUE(valid(*c, 2.8, 2.0));  // on the grass itself
+  }
+  // Over the rock's middle every checker sees it: from 0.22 m down to the plane.
+  EXPECT_FALSE(valid(steps, 1.2, 2.0));
+}
+
+// The rock's rim lower than step_height is not a step, but with flanks it is rigid within
+// flank_reach of the step: at 0.6 m the box's edge is 0.3 m out, over the rim 0.11 m high.
+TEST_F(StepChecker, AStepsRimIsItsFlank) {
+  EXPECT_FALSE(valid(checker(0.15), 1.2, 2.6));
+  EXPECT_TRUE(valid(checker(0.15, 0.0), 1.2, 2.6));
+}
+
+TEST_F(StepChecker, BadStepOptionsAreRejectedByName) {
+  const auto rejects = [&](double step, double resolution, const std::string& field) {
+    ompl_layer::RobotBodyOptions body;
+    body.step_height = step;
+    body.map_resolution = resolution;
+    expectRejected(si, terrain, map, body, field,
+                   "step " + std::to_string(step) + ", resolution " + std::to_string(resolution));
+  };
+  rejects(0.0, 0.02, "step_height");
+  rejects(-0.1, 0.02, "step_height");
+  rejects(std::nan(""), 0.02, "step_height");
+  rejects(0.15, 0.0, "map_resolution");
+  rejects(0.15, std::numeric_limits<double>::infinity(), "map_resolution");
+  rejects(0.15, std::nan(""), "map_resolution");
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

@@ -76,8 +76,28 @@ class GridIndex2D {
   void forEachInRadiusNearPlane(float x, float y, float r, const Eigen::Vector3d& c, const Eigen::Vector3d& n,
                                 double lowest, double highest, F&& f) const;
 
+  /// As above, with the lower bound of each grid cell's band its own:
+  /// lowest_of_cell(std::size_t cell) (cell < cellCount()), no lower than `lowest`. A cell
+  /// whose points may not reach `lowest` is passed over without asking; the others are
+  /// asked once each.
+  template <class LowestOfCell, class F>
+  void forEachInRadiusNearPlaneByCell(float x, float y, float r, const Eigen::Vector3d& c, const Eigen::Vector3d& n,
+                                      double lowest, LowestOfCell&& lowest_of_cell, double highest, F&& f) const;
+
   /// Appends every point within radius r of (x, y) to `out` (which is not cleared).
   void radiusQuery(float x, float y, float r, std::vector<Point>& out) const;
+
+  /// Number of grid cells (nx · ny; 0 when empty).
+  std::size_t cellCount() const { return cell_max_z_.size(); }
+  /// The grid cell holding (x, y), clamped into the grid as the build clamps points, in
+  /// [0, cellCount()). \pre the index is not empty and (x, y) is finite.
+  std::size_t cellOf(float x, float y) const {
+    return static_cast<std::size_t>(std::clamp<std::int64_t>(cellY(y), 0, ny_ - 1) * nx_ +
+                                    std::clamp<std::int64_t>(cellX(x), 0, nx_ - 1));
+  }
+  /// The points of grid cell `c` (< cellCount()), highest first.
+  const Point* cellBegin(std::size_t c) const { return points_.data() + cell_start_[c]; }
+  const Point* cellEnd(std::size_t c) const { return points_.data() + cell_start_[c + 1]; }
 
  private:
   // Calls f for cell c's points with floor <= z < ceiling within sqrt(r2) of (x, y).
@@ -167,6 +187,13 @@ void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& 
 template <class F>
 void GridIndex2D::forEachInRadiusNearPlane(float x, float y, float r, const Eigen::Vector3d& c,
                                            const Eigen::Vector3d& n, double lowest, double highest, F&& f) const {
+  forEachInRadiusNearPlaneByCell(x, y, r, c, n, lowest, [lowest](std::size_t) { return lowest; }, highest, f);
+}
+
+template <class LowestOfCell, class F>
+void GridIndex2D::forEachInRadiusNearPlaneByCell(float x, float y, float r, const Eigen::Vector3d& c,
+                                                 const Eigen::Vector3d& n, double lowest,
+                                                 LowestOfCell&& lowest_of_cell, double highest, F&& f) const {
   if (!(n.z() > 0.0)) {
     forEachInRadius(x, y, r, f);
     return;
@@ -200,14 +227,16 @@ void GridIndex2D::forEachInRadiusNearPlane(float x, float y, float r, const Eige
     const std::int64_t first = std::max(x0, cellX(static_cast<float>(x - half)));
     const std::int64_t last = std::min(x1, cellX(static_cast<float>(x + half)));
     const auto [row_least, row_most] = terms(n.y(), {ylo, yhi}, c.y());
-    const double floor_base = c.z() + (lowest - row_most) * inverse_nz;
     const double ceiling_base = c.z() + (highest - row_least) * inverse_nz;
     const std::int64_t row = cy * nx_;
     for (std::int64_t cx = first; cx <= last; ++cx) {
       const std::size_t k = static_cast<std::size_t>(row + cx);
       if (cell_start_[k] == cell_start_[k + 1]) continue;
       const auto [col_least, col_most] = column[static_cast<std::size_t>(cx - x0)];
-      visitCell(k, floor_base - col_most * inverse_nz, ceiling_base - col_least * inverse_nz, x, y, r2, f);
+      const auto floorOver = [&](double least) { return c.z() + (least - row_most) * inverse_nz - col_most * inverse_nz; };
+      if (!(static_cast<double>(cell_max_z_[k]) >= floorOver(lowest))) continue;  // below even `lowest`
+      visitCell(k, floorOver(static_cast<double>(lowest_of_cell(k))), ceiling_base - col_least * inverse_nz, x, y,
+                r2, f);
     }
   }
 }

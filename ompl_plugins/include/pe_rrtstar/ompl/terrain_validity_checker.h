@@ -9,8 +9,9 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include <cstddef>
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -58,6 +59,18 @@ struct RobotBodyOptions {
   /// Returns lower than this above the S-Plane are the ground itself, not a flank. In
   /// [0, h_crit), metres.
   double flank_height = 0.05;
+  /// Solid structure lower than h_crit is rigid too from this height above the S-Plane up,
+  /// metres: map points more than step_height (and at most h_crit) above it that lie in a
+  /// single surface layer, at most 1.5 returns per occupied column of the map's grid
+  /// (map_resolution) among those within 4 map cells and 0.1 m of them, over at least half
+  /// of that disc, their index cell's returns passing the same bound. A low rock or a step
+  /// shows one return a column, vegetation scatters several through its depth. Such points
+  /// are tops with flanks (flank_reach) as those above h_crit. h_crit or more turns it
+  /// off. > 0.
+  double step_height = 0.15;
+  /// The map's point spacing, metres (the estimator's map_resolution): one surface layer
+  /// holds one return per map_resolution² of area. > 0.
+  double map_resolution = 0.02;
   double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
   bool enabled = true;          ///< False skips the body check (also skipped without a map).
@@ -78,10 +91,11 @@ struct RobotBodyOptions {
 /// widened by `padding` on both sides, whose bottom rests on the S-Plane: centre at
 /// (x, y, z_S) + n·height/2 with n the S-Plane normal, rotated by the heading about n.
 /// Rigid points are map points within the box's circumscribed footprint circle (widened by
-/// the lean of its top on a slope) that stand more than h_crit above the S-Plane; each
-/// stands for the structure under it down to the S-Plane (a trunk's base, a rock's flank),
-/// and with `flank_reach` the returns beside a solid one are rigid too (its rim below
-/// h_crit): only when some exist (rare) is the box tested against a vertical capsule of
+/// the lean of its top on a slope) that stand more than h_crit above the S-Plane, or more
+/// than step_height in a single surface layer (a low rock); each stands for the structure
+/// under it down to the S-Plane (a trunk's base, a rock's flank), and with `flank_reach`
+/// the returns beside a solid one are rigid too (its rim below that): only when some exist
+/// (rare) is the box tested against a vertical capsule of
 /// `point_radius` from each point down to the plane (boxMeetsColumn: FCL where the segment
 /// alone does not decide). isValid(state) is
 /// yaw-independent and conservative: it requires every one of `yaw_samples` headings to be
@@ -166,8 +180,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// Radius of the body's footprint circle on a plane of normal n, metres.
   double footprintRadius(const Eigen::Vector3d& n) const;
   /// Calls f(local, input) for every map point within 2D `radius` of e's centre standing
-  /// between h_crit and the body's top above e's S-Plane, and for the flank points
-  /// (RobotBodyOptions::flank_reach) within it.
+  /// between h_crit and the body's top above e's S-Plane, for the steps' points
+  /// (RobotBodyOptions::step_height) and for the flank points (flank_reach) within it.
   template <class F>
   void forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
@@ -175,6 +189,16 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   /// Whether the map's local point `i` is solid (RobotBodyOptions::flank_reach), memoised:
   /// it depends on the map alone.
   bool solidPoint(std::size_t i) const;
+  /// Whether the map's local point `i` lies in a single surface layer
+  /// (RobotBodyOptions::step_height), memoised likewise.
+  bool layerPoint(std::size_t i) const;
+  /// Whether the map's index cell `c` may hold single-layer points (its returns per
+  /// occupied column), memoised.
+  bool layerCell(std::size_t c) const;
+  /// The column of the map's grid (map_resolution, input frame) holding a local point.
+  std::array<std::int64_t, 2> columnOf(const Eigen::Vector3f& local) const;
+  /// Whether steps lower than h_crit are rigid (RobotBodyOptions::step_height).
+  bool checksSteps() const { return layer_ != nullptr; }
 
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
@@ -184,6 +208,10 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   std::unique_ptr<RigidCache> rigid_cache_;  ///< Null when body_.rigid_cache_capacity is 0.
   /// Per local map point: 0 not yet known, 1 solid, 2 not. Null without flanks.
   std::unique_ptr<std::atomic<std::uint8_t>[]> solid_;
+  /// Per local map point: 0 not yet known, 1 in a single layer, 2 not. Null without steps.
+  std::unique_ptr<std::atomic<std::uint8_t>[]> layer_;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> layer_cells_;  ///< Per index cell, likewise.
+  double columns_per_metre_ = 0.0;  ///< 1 / body_.map_resolution.
 };
 
 }  // namespace pe_rrtstar::ompl_layer
