@@ -201,10 +201,10 @@ bool memoised(std::atomic<std::uint8_t>& known, Compute&& compute) {
 }  // namespace
 
 // Filters the map's points in place (no copy of the candidates) and, in each grid cell,
-// touches only the points that may stand between h_crit and the body's top above the
-// S-Plane (bounded over the cell's box): the planner pays this query at every lattice node
-// and vertex it checks, and in grass a cell's few tallest returns are all that can be
-// rigid. With flanks, the rigid points within radius + flank_reach are found first (a
+// touches only the points that may stand between h_crit (step_height in a cell that may
+// hold a step) and the body's top above the S-Plane (bounded over the cell's box): the
+// planner pays this query at every lattice node and vertex it checks, and in grass a
+// cell's few tallest returns are all that can be rigid. With flanks, the rigid points within radius + flank_reach are found first (a
 // solid one outside the disc may have its rim inside), and only if some are solid are the
 // disc's lower points scanned.
 
@@ -215,10 +215,8 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
   const double top = body_.height + body_.point_radius;
-  // Only the points that may stand between `lowest` and the body's top above the S-Plane
-  // (margins for the frame change's rounding).
-  // `lowest_of_cell(cell)` (no lower than `lowest`): the height above which the cell's
-  // points may count.
+  // The points of each cell that may stand between lowest_of_cell(cell) (no lower than
+  // `lowest`) and the body's top above the S-Plane (margins for the frame change's rounding).
   const auto scan = [&](double r, double lowest, auto&& lowest_of_cell, auto&& g) {
     // The same local-frame query as PointCloudMap::cylinderQuery.
     map_->local().forEachInRadiusNearPlaneByCell(
