@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/map/grid_index_2d.h"
+#include "pe_rrtstar/map/return_shape.h"
 #include "pe_rrtstar/ompl/body_collision.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/plane/orientation.h"
@@ -13,10 +14,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <array>
-#include <bitset>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -83,12 +81,9 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   for (unsigned int i = 0; i < body_.yaw_samples; ++i) all_yaws_.push_back(kPi * i / body_.yaw_samples);
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
-  if (body_.flank_reach > 0.0 && checksBody()) solid_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->size());
-  columns_per_metre_ = 1.0 / body_.map_resolution;
-  if (body_.step_height < body_.h_crit && checksBody()) {
-    layer_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->size());
-    layer_cells_ = std::make_unique<std::atomic<std::uint8_t>[]>(map_->local().cellCount());
-  }
+  steps_ = body_.step_height < body_.h_crit && checksBody();
+  if (steps_ || (body_.flank_reach > 0.0 && checksBody()))
+    shape_ = std::make_unique<const ReturnShape>(map_, body_.map_resolution);
 }
 
 bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {
@@ -149,56 +144,6 @@ double TerrainValidityChecker::footprintRadius(const Eigen::Vector3d& n) const {
          body_.height * std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) + body_.point_radius;
 }
 
-namespace {
-// A rigid point is solid (a rock's cap) when no return within kSolidRadius of it lies more
-// than kSolidDrop below it, metres: vegetation scatters its returns in depth, and a
-// trunk's own returns run down beside its surface (its columns need no flank).
-constexpr double kSolidRadius = 0.1, kSolidDrop = 0.1;
-// A point lies in a single surface layer when, among the returns within kLayerRadius map
-// cells of it horizontally and kLayerDepth metres of its height, there are at most
-// kLayerReturnsPerColumn per occupied column of the map's grid (map_resolution, aligned
-// with the input frame, as a voxel filter's grid is), and the occupied columns cover at
-// least kLayerCoverage of the disc: a surface has one return a column, vegetation at step
-// height two or more (2.5 in the generator's grass of 0.15 m, docs/scenes.md), and a stray return
-// covers nothing around it. First, and memoised per index cell, all the cell's own
-// returns must hold no more than kLayerReturnsPerColumn a column: inside vegetation, whose
-// columns hold its returns and those under it, every point is ruled out at once.
-constexpr double kLayerRadius = 4.0, kLayerDepth = 0.1, kLayerReturnsPerColumn = 1.5, kLayerCoverage = 0.5;
-
-// The distinct columns among those added, counted in a bitset over the columns within
-// kSpan of the first one added; columns farther out share the edge's bits, which can only
-// count fewer (a disc of kLayerRadius and an index cell of the usual 16 returns lie well
-// within it).
-class ColumnSet {
- public:
-  void add(const std::array<std::int64_t, 2>& column) {
-    if (empty_) {
-      reference_ = column;
-      empty_ = false;
-    }
-    const std::int64_t dx = std::clamp<std::int64_t>(column[0] - reference_[0], -kSpan, kSpan);
-    const std::int64_t dy = std::clamp<std::int64_t>(column[1] - reference_[1], -kSpan, kSpan);
-    bits_.set(static_cast<std::size_t>((dy + kSpan) * (2 * kSpan + 1) + dx + kSpan));
-  }
-  std::size_t count() const { return bits_.count(); }
-
- private:
-  static constexpr std::int64_t kSpan = 16;
-  std::bitset<(2 * kSpan + 1) * (2 * kSpan + 1)> bits_;
-  std::array<std::int64_t, 2> reference_{};
-  bool empty_ = true;
-};
-
-// The memoised fact `known` about a point (0: not yet known, 1: true, 2: false), computed
-// by `compute` the first time; the same from any thread.
-template <class Compute>
-bool memoised(std::atomic<std::uint8_t>& known, Compute&& compute) {
-  if (const std::uint8_t v = known.load(std::memory_order_relaxed); v != 0) return v == 1;
-  const bool fact = compute();
-  known.store(fact ? 1 : 2, std::memory_order_relaxed);
-  return fact;
-}
-}  // namespace
 
 // Filters the map's points in place (no copy of the candidates) and, in each grid cell,
 // touches only the points that may stand between h_crit (step_height in a cell that may
@@ -232,11 +177,11 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   // cells that may hold one: inside vegetation the band below h_crit is not even read).
   const bool steps = checksSteps();
   const double step = steps ? std::min(body_.step_height, body_.h_crit) : body_.h_crit;
-  const auto topFloor = [&](std::size_t cell) { return steps && layerCell(cell) ? step : body_.h_crit; };
+  const auto topFloor = [&](std::size_t cell) { return steps && shape_->singleLayerCell(cell) ? step : body_.h_crit; };
   const auto rigidTop = [&](const Eigen::Vector3f& local, double h) {
     if (!(h < top)) return false;
     if (h > body_.h_crit) return true;
-    return steps && h > step && layerPoint(static_cast<std::size_t>(&local - first));
+    return steps && h > step && shape_->singleLayer(static_cast<std::size_t>(&local - first));
   };
   const double reach = body_.flank_reach;
   if (!(reach > 0.0)) {
@@ -262,7 +207,7 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
   // this ends the query.
   tops.erase(std::remove_if(tops.begin(), tops.end(),
-                            [&](const Eigen::Vector3f* t) { return !solidPoint(static_cast<std::size_t>(t - first)); }),
+                            [&](const Eigen::Vector3f* t) { return !shape_->solid(static_cast<std::size_t>(t - first)); }),
              tops.end());
   if (tops.empty()) return;
   std::sort(tops.begin(), tops.end(), [](const Eigen::Vector3f* a, const Eigen::Vector3f* b) { return a->x() < b->x(); });
@@ -281,62 +226,6 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   scan(radius, body_.flank_height, flankFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     // A step's own points inside the disc were passed on by the first scan.
     if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && nearTop(local)) f(local, p);
-  });
-}
-
-// Each cell's points are stored highest first: walking a span backwards meets the deepest
-// returns first, which in vegetation ends the walk early.
-bool TerrainValidityChecker::solidPoint(std::size_t i) const {
-  return memoised(solid_[i], [&] {
-    const Eigen::Vector3f& t = map_->local().points()[i];
-    const float rho = static_cast<float>(kSolidRadius), rho2 = rho * rho;
-    const float below = t.z() - static_cast<float>(kSolidDrop);
-    bool deeper = false;
-    map_->local().forEachRowSpan(t.x(), t.y(), rho, [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
-      for (const Eigen::Vector3f* q = end; q != begin && !deeper;) {
-        --q;
-        const float dx = q->x() - t.x(), dy = q->y() - t.y();
-        deeper = q->z() < below && dx * dx + dy * dy <= rho2;
-      }
-    });
-    return !deeper;
-  });
-}
-
-std::array<std::int64_t, 2> TerrainValidityChecker::columnOf(const Eigen::Vector3f& local) const {
-  const Eigen::Vector3d& o = map_->origin();
-  return {static_cast<std::int64_t>(std::floor((static_cast<double>(local.x()) + o.x()) * columns_per_metre_)),
-          static_cast<std::int64_t>(std::floor((static_cast<double>(local.y()) + o.y()) * columns_per_metre_))};
-}
-
-bool TerrainValidityChecker::layerCell(std::size_t c) const {
-  return memoised(layer_cells_[c], [&] {
-    const GridIndex2D& index = map_->local();
-    ColumnSet occupied;
-    std::for_each(index.cellBegin(c), index.cellEnd(c), [&](const Eigen::Vector3f& p) { occupied.add(columnOf(p)); });
-    const auto returns = static_cast<double>(index.cellEnd(c) - index.cellBegin(c));
-    return returns <= kLayerReturnsPerColumn * static_cast<double>(occupied.count());
-  });
-}
-
-bool TerrainValidityChecker::layerPoint(std::size_t i) const {
-  return memoised(layer_[i], [&] {
-    const GridIndex2D& index = map_->local();
-    const Eigen::Vector3f& t = index.points()[i];
-    if (!layerCell(index.cellOf(t.x(), t.y()))) return false;
-    ColumnSet occupied;
-    occupied.add(columnOf(t));
-    std::size_t returns = 0;
-    const float depth = static_cast<float>(kLayerDepth);
-    index.forEachInRadius(t.x(), t.y(), static_cast<float>(kLayerRadius * body_.map_resolution),
-                          [&](const Eigen::Vector3f& q) {
-                            if (!(std::abs(q.z() - t.z()) <= depth)) return;
-                            occupied.add(columnOf(q));
-                            ++returns;
-                          });
-    const auto columns = static_cast<double>(occupied.count());
-    return columns >= kLayerCoverage * kPi * kLayerRadius * kLayerRadius &&
-           static_cast<double>(returns) <= kLayerReturnsPerColumn * columns;
   });
 }
 

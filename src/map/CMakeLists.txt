@@ -4,4 +4,5 @@ target_sources(pe_rrtstar_core PRIVATE
   cloud_header_check.cpp
   cloud_file_writer.cpp
   floor_grid.cpp
+  return_shape.cpp
   point_cloud_map.cpp)

@@ -1,6 +1,6 @@
 # The support-plane accuracy study on generated scenes (docs/accuracy.md): a program that
 # prints the table, and a slow test that holds the estimator to the targets on a subset.
-add_library(accuracy_study_lib STATIC accuracy_study.cpp)
+add_library(accuracy_study_lib STATIC accuracy_study.cpp return_shape_study.cpp)
 target_include_directories(accuracy_study_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accuracy_study_lib PUBLIC pe_rrtstar::core)
 pe_rrtstar_set_warnings(accuracy_study_lib)
@@ -8,6 +8,12 @@ pe_rrtstar_set_warnings(accuracy_study_lib)
 add_executable(accuracy_study accuracy_main.cpp)
 target_link_libraries(accuracy_study PRIVATE accuracy_study_lib)
 pe_rrtstar_set_warnings(accuracy_study)
+
+# The steps' single-layer test against the generator's labels (docs/reliability.md).
+add_executable(return_shape_study return_shape_main.cpp)
+target_link_libraries(return_shape_study PRIVATE accuracy_study_lib)
+pe_rrtstar_set_warnings(return_shape_study)
+pe_rrtstar_add_test(test_return_shape_study return_shape_study_test.cpp LABELS slow LIBS accuracy_study_lib)
 
 pe_rrtstar_add_test(test_accuracy accuracy_test.cpp LABELS slow LIBS accuracy_study_lib)
 
@@ -20,11 +26,17 @@ add_executable(isprs_study isprs_study.cpp)
 target_include_directories(isprs_study SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(isprs_study PRIVATE pe_rrtstar::core ${PCL_LIBRARIES})
 
-# The study's bad input: a usage error naming the problem (exit 2), before any scene is built.
-foreach(bad "seeds;--seeds;x;is not an integer" "option;--help;unknown option" "set;--set;rigid_height=0;rigid_height"
-            "preset;--presets;moon;unknown scene preset")
-  list(POP_FRONT bad name)
-  list(POP_BACK bad expected)
-  add_test(NAME accuracy_study.bad_${name} COMMAND accuracy_study ${bad})
-  set_tests_properties(accuracy_study.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
-endforeach()
+# The studies' bad input: an error naming the problem, before any scene is built (a usage
+# error) or when the generator refuses the scene.
+function(study_rejects program name expected)
+  add_test(NAME ${program}.bad_${name} COMMAND ${program} ${ARGN})
+  set_tests_properties(${program}.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+study_rejects(accuracy_study seeds "is not an integer" --seeds x)
+study_rejects(accuracy_study option "unknown option" --help)
+study_rejects(accuracy_study set "rigid_height" --set rigid_height=0)
+study_rejects(accuracy_study preset "unknown scene preset" --presets moon)
+study_rejects(return_shape_study resolution "--resolution 'nan' is not a finite number" --resolution nan)
+study_rejects(return_shape_study band "--band '0.3' is not LOW,HIGH" --band 0.3)
+study_rejects(return_shape_study preset "unknown scene preset" --presets moon)
+study_rejects(return_shape_study size "size" --size 4 --presets garden)

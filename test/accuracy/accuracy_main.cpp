@@ -2,12 +2,12 @@
 //   accuracy_study [--seeds N] [--first-seed S] [--presets hillside,garden,park] [--set NAME=VALUE]...
 
 #include "accuracy_study.h"
+#include "study_options.h"
 
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/scene/preset.h"
 
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -15,30 +15,9 @@ using namespace pe_rrtstar;
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
-  return out;
-}
-
 void row(const char* preset, const char* what, const study::ModeErrors& m) {
   std::printf("| %s | %s | %zu | %.1f | %.2f | %.2f | %zu |\n", preset, what, m.points, 100.0 * m.rmse_z, degrees(m.rmse_roll),
               degrees(m.rmse_pitch), m.no_surface);
-}
-
-// A whole decimal integer >= minimum, or std::invalid_argument naming the option.
-int parseInt(const char* option, const std::string& text, int minimum) {
-  std::size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(text, &used);
-  } catch (const std::logic_error&) {  // not a number, or out of int's range
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || v < minimum)
-    throw std::invalid_argument(std::string(option) + " '" + text + "' is not an integer >= " + std::to_string(minimum));
-  return v;
 }
 
 }  // namespace
@@ -55,9 +34,9 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown option '" + option + "'");
       if (i + 1 >= argc) throw std::invalid_argument(option + " has no value");
       const std::string value = argv[i + 1];
-      if (option == "--seeds") seeds = parseInt("--seeds", value, 1);
-      else if (option == "--first-seed") first_seed = parseInt("--first-seed", value, 0);
-      else if (option == "--presets") presets = split(value);
+      if (option == "--seeds") seeds = study::parseInt("--seeds", value, 1);
+      else if (option == "--first-seed") first_seed = study::parseInt("--first-seed", value, 0);
+      else if (option == "--presets") presets = study::splitList(value);
       else if (value.find('=') != std::string::npos) base.set(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
       else throw std::invalid_argument("--set '" + value + "' is not NAME=VALUE");
     }

@@ -5,14 +5,12 @@
 #include "pe_rrtstar/common/sharded_cache.h"
 #include "pe_rrtstar/estimation/terrain_estimate.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
+#include "pe_rrtstar/map/return_shape.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include <array>
-#include <atomic>
 #include <cstddef>
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -51,8 +49,8 @@ struct RobotBodyOptions {
   /// The flank below h_crit of a solid rigid structure (a rock's rim, which a rounded rock
   /// has all around its part above h_crit): map points more than flank_height above the
   /// S-Plane and within flank_reach, horizontally, of a solid rigid point are rigid too.
-  /// A rigid point is solid when no return within 0.1 m of it lies more than 0.1 m below
-  /// it: vegetation (a bush's top, a tall blade of grass) scatters its returns in depth, a
+  /// A rigid point is solid (ReturnShape::solid) when no return within 0.1 m of it lies
+  /// more than 0.1 m below it: vegetation (a bush's top, a tall blade of grass) scatters its returns in depth, a
   /// rock's cap does not. Metres; flank_reach 0 turns it off. On 200 unseen scenes it cut
   /// the paths within 0.3 m of a rock from 34 to 12 (docs/reliability.md).
   double flank_reach = 0.2;
@@ -61,10 +59,9 @@ struct RobotBodyOptions {
   double flank_height = 0.05;
   /// Solid structure lower than h_crit is rigid too from this height above the S-Plane up,
   /// metres: map points more than step_height (and at most h_crit) above it that lie in a
-  /// single surface layer, at most 1.5 returns per occupied column of the map's grid
-  /// (map_resolution) among those within 4 map cells and 0.1 m of them, over at least half
-  /// of that disc, their index cell's returns passing the same bound. A low rock or a step
-  /// shows one return a column, vegetation scatters several through its depth. Such points
+  /// single surface layer (ReturnShape::singleLayer on the map's grid of map_resolution:
+  /// at most 1.5 returns per occupied column nearby). A low rock or a step shows one
+  /// return a column, vegetation scatters several through its depth. Such points
   /// are tops with flanks (flank_reach) as those above h_crit. h_crit or more turns it
   /// off. > 0.
   double step_height = 0.15;
@@ -186,19 +183,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   void forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
   LocalPoints rigidPointsNear(const TerrainEstimate& node, double reach) const;
-  /// Whether the map's local point `i` is solid (RobotBodyOptions::flank_reach), memoised:
-  /// it depends on the map alone.
-  bool solidPoint(std::size_t i) const;
-  /// Whether the map's local point `i` lies in a single surface layer
-  /// (RobotBodyOptions::step_height), memoised likewise.
-  bool layerPoint(std::size_t i) const;
-  /// Whether the map's index cell `c` may hold single-layer points (its returns per
-  /// occupied column), memoised.
-  bool layerCell(std::size_t c) const;
-  /// The column of the map's grid (map_resolution, input frame) holding a local point.
-  std::array<std::int64_t, 2> columnOf(const Eigen::Vector3f& local) const;
   /// Whether steps lower than h_crit are rigid (RobotBodyOptions::step_height).
-  bool checksSteps() const { return layer_ != nullptr; }
+  bool checksSteps() const { return steps_; }
 
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
@@ -206,12 +192,9 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   std::shared_ptr<const PointCloudMap> map_;
   std::vector<double> all_yaws_;
   std::unique_ptr<RigidCache> rigid_cache_;  ///< Null when body_.rigid_cache_capacity is 0.
-  /// Per local map point: 0 not yet known, 1 solid, 2 not. Null without flanks.
-  std::unique_ptr<std::atomic<std::uint8_t>[]> solid_;
-  /// Per local map point: 0 not yet known, 1 in a single layer, 2 not. Null without steps.
-  std::unique_ptr<std::atomic<std::uint8_t>[]> layer_;
-  std::unique_ptr<std::atomic<std::uint8_t>[]> layer_cells_;  ///< Per index cell, likewise.
-  double columns_per_metre_ = 0.0;  ///< 1 / body_.map_resolution.
+  /// The map's solid and single-layer returns. Null without flanks and steps.
+  std::unique_ptr<const ReturnShape> shape_;
+  bool steps_ = false;  ///< See checksSteps().
 };
 
 }  // namespace pe_rrtstar::ompl_layer
