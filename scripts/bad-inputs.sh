@@ -84,7 +84,9 @@ echo "| --- | --- | --- | --- |"
 plan "map missing" --set "problem.map=$work/missing.pcd"
 plan "map unreadable (chmod 000)" --set "problem.map=$work/unreadable.pcd" --set planner.time_limit=3
 plan "map is a directory" --set "problem.map=$work"
-plan "map too sparse for the plane radius (0.2 m scene)" --set "problem.map=$work/sparse/map.pcd"
+plan "map too sparse for the plane radius (0.2 m scene)" --set "problem.map=$work/sparse/map.pcd" \
+  --set estimator.map_resolution=0.2
+plan "map_resolution finer than the map (2 cm on the 5 cm scene)" --set estimator.map_resolution=0.02
 plan "map 0 bytes" --set "problem.map=$work/zero_bytes.pcd"
 plan "PCD truncated (half the file)" --set "problem.map=$work/truncated.pcd"
 plan "PCD header then random bytes" --set "problem.map=$work/corrupt_data.pcd"

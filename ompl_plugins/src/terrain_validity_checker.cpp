@@ -40,6 +40,24 @@ Eigen::Matrix3d bodyRotation(const TerrainEstimate& e, double yaw) {
   return Eigen::AngleAxisd(yaw, supportNormal(e)).toRotationMatrix() * level;
 }
 
+// On a map whose returns lie farther apart than map_resolution the single-layer test would
+// read vegetation as a surface (its returns scatter over the finer columns one each);
+// ReturnShape's fill bound keeps most of it out, and a gross mismatch is refused: the 5 cm
+// scenes read at 2 cm fill 23-34% of the columns, at 3 cm 47-66%, and a map sampled at
+// map_resolution all of them (docs/design.md, "Steps").
+constexpr double kMinColumnOccupancy = 0.5;
+
+void requireMapSampledAtResolution(const ReturnShape& shape, const RobotBodyOptions& body) {
+  const double occupancy = shape.columnOccupancy();
+  if (occupancy >= kMinColumnOccupancy) return;
+  throw InputError("robot body: map_resolution " + std::to_string(body.map_resolution) +
+                   " m is finer than the map's point spacing: its returns fill " +
+                   std::to_string(static_cast<int>(std::lround(100.0 * occupancy))) +
+                   "% of the map_resolution grid's columns (a map sampled at it fills nearly all), and the "
+                   "step test would read vegetation as rigid; set [estimator] map_resolution to the map's voxel "
+                   "size, or [robot] step_height to h_crit or more to turn steps off");
+}
+
 }  // namespace
 
 void RobotBodyOptions::validate() const {
@@ -84,6 +102,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   steps_ = body_.step_height < body_.h_crit && checksBody();
   if (steps_ || (body_.flank_reach > 0.0 && checksBody()))
     shape_ = std::make_unique<const ReturnShape>(map_, body_.map_resolution);
+  if (steps_) requireMapSampledAtResolution(*shape_, body_);
 }
 
 bool TerrainValidityChecker::terrainAdmissible(const TerrainEstimate& e) const {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace pe_rrtstar {
 namespace {
@@ -49,14 +50,28 @@ bool memoised(std::atomic<std::uint8_t>& known, Compute&& compute) {
   return fact;
 }
 
+// The mean resultant length of the fractional columns above which they cluster.
+constexpr double kClusteredPhase = 0.5;
+constexpr std::size_t kPhaseSamples = 1 << 16;
+
 std::unique_ptr<std::atomic<std::uint8_t>[]> unknown(std::size_t n) {
   return std::make_unique<std::atomic<std::uint8_t>[]>(n);  // value-initialised: 0
 }
 
-// The grid column of a local point, in the input frame (where the voxel grid was laid).
-Column columnOf(const Eigen::Vector3f& local, const Eigen::Vector3d& origin, double per_metre) {
-  return {static_cast<std::int64_t>(std::floor((static_cast<double>(local.x()) + origin.x()) * per_metre)),
-          static_cast<std::int64_t>(std::floor((static_cast<double>(local.y()) + origin.y()) * per_metre))};
+// The grid's phase along one axis of the input frame, as a share of a column in [0, 1): the
+// circular mean of the coordinates' fractional columns where they cluster (a voxel filter's
+// centroids near 0.5, a lattice's points at its columns' corners near 0), else 0.5.
+double phaseOf(const std::vector<double>& coordinates, double per_metre) {
+  double c = 0.0, s = 0.0;
+  for (const double x : coordinates) {
+    const double angle = 2.0 * kPi * (x * per_metre - std::floor(x * per_metre));
+    c += std::cos(angle);
+    s += std::sin(angle);
+  }
+  const auto n = static_cast<double>(std::max<std::size_t>(1, coordinates.size()));
+  if (std::hypot(c, s) < kClusteredPhase * n) return 0.5;
+  const double turn = std::atan2(s, c) / (2.0 * kPi);
+  return turn - std::floor(turn);
 }
 
 }  // namespace
@@ -67,9 +82,93 @@ ReturnShape::ReturnShape(std::shared_ptr<const PointCloudMap> map, double map_re
   if (!(map_resolution > 0.0) || !std::isfinite(map_resolution))
     throw InputError("return shape: map_resolution must be finite and > 0 m (got " + std::to_string(map_resolution) +
                      ")");
+  alignGrid();
+  occupancy_ = medianOccupancy();
   solid_ = unknown(map_->size());
   layer_ = unknown(map_->size());
   layer_cells_ = unknown(map_->local().cellCount());
+  const GridIndex2D& index = map_->local();
+  first_tile_ = tileOf(Eigen::Vector3f(index.lower().x(), index.lower().y(), 0.0f));
+  const Column last = tileOf(Eigen::Vector3f(index.upper().x(), index.upper().y(), 0.0f));
+  tiles_ = {last[0] - first_tile_[0] + 1, last[1] - first_tile_[1] + 1};
+  filled_tiles_ = unknown(static_cast<std::size_t>(tiles_[0] * tiles_[1]));
+}
+
+void ReturnShape::alignGrid() {
+  const auto& points = map_->local().points();
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / kPhaseSamples);
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < points.size(); i += stride) {
+    const Eigen::Vector3d p = map_->toInput(points[i]);
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+  }
+  // Shift the grid so that the points' phase lies at the columns' centres.
+  const Eigen::Vector2d offset((phaseOf(xs, columns_per_metre_) - 0.5) * resolution_,
+                               (phaseOf(ys, columns_per_metre_) - 0.5) * resolution_);
+  shift_ = map_->origin().head<2>() - offset;
+  offset_ = offset;
+}
+
+ReturnShape::Column ReturnShape::columnOf(const Eigen::Vector3f& local) const {
+  return {static_cast<std::int64_t>(std::floor((static_cast<double>(local.x()) + shift_.x()) * columns_per_metre_)),
+          static_cast<std::int64_t>(std::floor((static_cast<double>(local.y()) + shift_.y()) * columns_per_metre_))};
+}
+
+// The share of occupied columns among the kFillWindow × kFillWindow grid columns from
+// `corner` up: a window of the grid has no edge bias, which a share of an index cell's
+// columns would have (the cell cuts columns).
+double ReturnShape::fillFrom(const Column& corner) const {
+  std::bitset<kFillWindow * kFillWindow> occupied;
+  // The window's square, local frame.
+  const double half = 0.5 * kFillWindow * resolution_;
+  const double x = static_cast<double>(corner[0]) * resolution_ - shift_.x() + half;
+  const double y = static_cast<double>(corner[1]) * resolution_ - shift_.y() + half;
+  map_->local().forEachRowSpan(static_cast<float>(x), static_cast<float>(y), static_cast<float>(half),
+                               [&](const Eigen::Vector3f* begin, const Eigen::Vector3f* end) {
+                                 for (const Eigen::Vector3f* q = begin; q != end; ++q) {
+                                   const Column c = columnOf(*q);
+                                   const std::int64_t i = c[0] - corner[0], j = c[1] - corner[1];
+                                   if (i >= 0 && i < kFillWindow && j >= 0 && j < kFillWindow)
+                                     occupied.set(static_cast<std::size_t>(i * kFillWindow + j));
+                                 }
+                               });
+  return static_cast<double>(occupied.count()) / static_cast<double>(kFillWindow * kFillWindow);
+}
+
+ReturnShape::Column ReturnShape::tileOf(const Eigen::Vector3f& local) const {
+  const Column c = columnOf(local);
+  const auto floorDiv = [](std::int64_t v) { return v >= 0 ? v / kFillWindow : -((-v + kFillWindow - 1) / kFillWindow); };
+  return {floorDiv(c[0]), floorDiv(c[1])};
+}
+
+// The windows of the grid's tiles, one fact a tile: an index cell holds about 16 returns,
+// a tile some 64 columns, so that far fewer windows are read than cells are asked.
+bool ReturnShape::filledTile(const Eigen::Vector3f& local) const {
+  const Column t = tileOf(local);
+  const std::int64_t i = std::clamp<std::int64_t>(t[0] - first_tile_[0], 0, tiles_[0] - 1);
+  const std::int64_t j = std::clamp<std::int64_t>(t[1] - first_tile_[1], 0, tiles_[1] - 1);
+  return memoised(filled_tiles_[static_cast<std::size_t>(j * tiles_[0] + i)], [&] {
+    return fillFrom({(first_tile_[0] + i) * kFillWindow, (first_tile_[1] + j) * kFillWindow}) >= kLayerFill;
+  });
+}
+
+// Around the highest return of every stride-th occupied index cell.
+double ReturnShape::medianOccupancy() const {
+  const GridIndex2D& index = map_->local();
+  std::vector<std::size_t> occupied_cells;
+  for (std::size_t c = 0; c < index.cellCount(); ++c)
+    if (index.cellBegin(c) != index.cellEnd(c)) occupied_cells.push_back(c);
+  if (occupied_cells.empty()) return 1.0;  // no returns: nothing to read wrongly
+  const std::size_t stride = std::max<std::size_t>(1, occupied_cells.size() / kOccupancySamples);
+  std::vector<double> shares;
+  for (std::size_t k = 0; k < occupied_cells.size(); k += stride) {
+    const Column centre = columnOf(*index.cellBegin(occupied_cells[k]));
+    shares.push_back(fillFrom({centre[0] - kFillWindow / 2, centre[1] - kFillWindow / 2}));
+  }
+  const auto middle = shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2);
+  std::nth_element(shares.begin(), middle, shares.end());
+  return *middle;
 }
 
 // Each cell's points are stored highest first: walking a span backwards meets the deepest
@@ -96,9 +195,10 @@ bool ReturnShape::singleLayerCell(std::size_t c) const {
     const GridIndex2D& index = map_->local();
     ColumnSet occupied;
     std::for_each(index.cellBegin(c), index.cellEnd(c),
-                  [&](const Eigen::Vector3f& p) { occupied.add(columnOf(p, map_->origin(), columns_per_metre_)); });
+                  [&](const Eigen::Vector3f& p) { occupied.add(columnOf(p)); });
     const auto returns = static_cast<double>(index.cellEnd(c) - index.cellBegin(c));
-    return returns <= kLayerReturnsPerColumn * static_cast<double>(occupied.count());
+    return returns <= kLayerReturnsPerColumn * static_cast<double>(occupied.count()) &&
+           filledTile(*index.cellBegin(c));
   });
 }
 
@@ -108,12 +208,12 @@ bool ReturnShape::singleLayer(std::size_t i) const {
     const Eigen::Vector3f& t = index.points()[i];
     if (!singleLayerCell(index.cellOf(t.x(), t.y()))) return false;
     ColumnSet occupied;
-    occupied.add(columnOf(t, map_->origin(), columns_per_metre_));
+    occupied.add(columnOf(t));
     std::size_t returns = 0;
     const float depth = static_cast<float>(kLayerDepth);
     index.forEachInRadius(t.x(), t.y(), static_cast<float>(kLayerRadius * resolution_), [&](const Eigen::Vector3f& q) {
       if (!(std::abs(q.z() - t.z()) <= depth)) return;
-      occupied.add(columnOf(q, map_->origin(), columns_per_metre_));
+      occupied.add(columnOf(q));
       ++returns;
     });
     const auto columns = static_cast<double>(occupied.count());

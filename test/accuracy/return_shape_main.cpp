@@ -64,16 +64,17 @@ int main(int argc, char** argv) {
   }
   std::printf("Returns %.2f-%.2f m above the true ground read as a single layer, seeds %d-%d\n\n", low, high,
               first_seed, first_seed + seeds - 1);
-  std::printf("| preset | grass | bush | rock | other |\n| --- | --- | --- | --- | --- |\n");
+  std::printf("| preset | grass | bush | rock | other | column occupancy |\n"
+              "| --- | --- | --- | --- | --- | --- |\n");
   try {
     for (const auto& preset : presets) {
       study::LayerReading sum;
       for (int s = first_seed; s < first_seed + seeds; ++s)
         sum = sum + study::readLayers(generateScene(presetSpec(preset), static_cast<std::uint64_t>(s), options), low, high,
                                      map_resolution);
-      std::printf("| %s | %s | %s | %s | %s |\n", preset.c_str(), share(sum.grass_read, sum.grass).c_str(),
+      std::printf("| %s | %s | %s | %s | %s | %.2f-%.2f |\n", preset.c_str(), share(sum.grass_read, sum.grass).c_str(),
                   share(sum.bush_read, sum.bush).c_str(), share(sum.rock_read, sum.rock).c_str(),
-                  share(sum.other_read, sum.other).c_str());
+                  share(sum.other_read, sum.other).c_str(), sum.occupancy_min, sum.occupancy_max);
     }
   } catch (const InputError& e) {  // a scene the generator refuses
     std::fprintf(stderr, "return_shape_study: %s\n", e.what());

@@ -35,6 +35,7 @@ LayerReading readLayers(const Scene& scene, double low, double high, double map_
   std::stable_sort(labels.begin(), labels.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const ReturnShape shape(map, map_resolution > 0.0 ? map_resolution : scene.options.resolution);
   LayerReading r;
+  r.occupancy_min = r.occupancy_max = shape.columnOccupancy();
   const auto& points = map->local().points();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d p = map->toInput(points[i]);
@@ -64,8 +65,16 @@ LayerReading readLayers(const Scene& scene, double low, double high, double map_
 }
 
 LayerReading operator+(const LayerReading& a, const LayerReading& b) {
-  return {a.grass + b.grass, a.grass_read + b.grass_read, a.bush + b.bush, a.bush_read + b.bush_read,
-          a.rock + b.rock,   a.rock_read + b.rock_read,   a.other + b.other, a.other_read + b.other_read};
+  return {a.grass + b.grass,
+          a.grass_read + b.grass_read,
+          a.bush + b.bush,
+          a.bush_read + b.bush_read,
+          a.rock + b.rock,
+          a.rock_read + b.rock_read,
+          a.other + b.other,
+          a.other_read + b.other_read,
+          std::min(a.occupancy_min, b.occupancy_min),
+          std::max(a.occupancy_max, b.occupancy_max)};
 }
 
 }  // namespace pe_rrtstar::study

@@ -5,6 +5,7 @@
 #include "pe_rrtstar/scene/scene.h"
 
 #include <cstddef>
+#include <limits>
 
 namespace pe_rrtstar::study {
 
@@ -16,6 +17,9 @@ struct LayerReading {
   std::size_t bush = 0, bush_read = 0;
   std::size_t rock = 0, rock_read = 0;
   std::size_t other = 0, other_read = 0;  ///< trunks, canopy, ground (a return below its own column's ground)
+  /// The least and greatest ReturnShape::columnOccupancy() of the maps read.
+  double occupancy_min = std::numeric_limits<double>::infinity();
+  double occupancy_max = -std::numeric_limits<double>::infinity();
 };
 
 /// Reads every return of `scene` whose height above the true ground lies in (low, high]

@@ -18,7 +18,7 @@ namespace pe_rrtstar {
 namespace {
 
 constexpr double kStep = 0.15, kCrit = 0.3;  // the body check's defaults, metres
-constexpr double kVegetationRead = 1e-3, kRockRead = 0.5, kOtherRead = 1e-3;
+constexpr double kVegetationRead = 1e-3, kRockRead = 0.5, kOtherRead = 1e-3, kCoarserMapVegetationRead = 0.02;
 
 // The readings of seeds 1..seeds of a preset at 16 m × 16 m, generated once per test program.
 const study::LayerReading& reading(const std::string& preset, double resolution) {
@@ -56,6 +56,24 @@ TEST_P(ReturnShapeOnPreset, ReadsLowRocksAndHardlyEverVegetationAsALayer) {
     vegetation += r.grass + r.bush;
   }
   EXPECT_GT(vegetation, 100000u);
+}
+
+// A map_resolution finer than the map: the 5 cm scenes read on 2 cm and 3 cm grids, where
+// vegetation's scattered returns fill the finer columns about one each. Without the
+// single-layer test's fill bound (ReturnShape::kLayerFill) 7-61% of the grass and bush
+// returns in the band read as a layer; the bound turns steps off there instead.
+TEST(ReturnShapeOnACoarserMap, HardlyReadsVegetationAsALayer) {
+  for (const double grid : {0.02, 0.03}) {
+    for (const char* preset : {"hillside", "garden", "park"}) {
+      SceneOptions options;
+      options.size_x = options.size_y = 16.0;
+      options.resolution = 0.05;
+      const auto r = study::readLayers(generateScene(presetSpec(preset), 1, options), kStep, kCrit, grid);
+      const std::string what = std::string(preset) + " on a " + std::to_string(grid) + " m grid";
+      expectAtMost(what.c_str(), "grass", r.grass_read, kCoarserMapVegetationRead, r.grass);
+      expectAtMost(what.c_str(), "bush", r.bush_read, kCoarserMapVegetationRead, r.bush);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, ReturnShapeOnPreset, ::testing::Values(0.02, 0.05));

@@ -102,11 +102,19 @@ TEST_F(BadInput, CloudsWithoutAUsablePoint) {
 TEST_F(BadInput, AMapTooSparseForThePlaneRadius) {
   const auto r = perrt("scene --preset flat_grass --seed 2 --size 8 8 --resolution 0.2 --out '" + path("sparse") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  expectFailure("--set 'problem.map=" + path("sparse/map.pcd") + "'",
+  expectFailure("--set 'problem.map=" + path("sparse/map.pcd") + "' --set estimator.map_resolution=0.2",
                 {"perrt plan: warning: map '", "sparse/map.pcd': its median density is ",
                  "a Surf-Plane radius of 0.15 m typically holds ", "fewer than min_points = 10",
                  "m or more typically holds 10 ([estimator] plane_radius)", "has no surface in the map (only ",
                  "map points within the plane radius, not counting any canopy: fewer than the fit's min_points)"});
+}
+
+// The scene's 5 cm map with the library's default map_resolution, 2 cm: the step test would
+// read its grass as rigid.
+TEST_F(BadInput, AMapResolutionFinerThanTheMap) {
+  expectFailure("--set estimator.map_resolution=0.02",
+                {"map_resolution 0.020000 m is finer than the map's point spacing", "[estimator] map_resolution",
+                 "[robot] step_height to h_crit or more"});
 }
 
 TEST_F(BadInput, MissingMapOfASceneConfigurationWritesNothingElsewhere) {

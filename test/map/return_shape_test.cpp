@@ -1,6 +1,7 @@
 #include "pe_rrtstar/map/return_shape.h"
 
 #include "pe_rrtstar/common/error.h"
+#include "pe_rrtstar/common/random.h"
 #include "test_clouds.h"
 
 #include <gtest/gtest.h>
@@ -94,6 +95,39 @@ TEST(ReturnShape, AMapSparserThanItsResolutionHasNoLayer) {
   const auto map = mapOf(test::tiltedPlane(0.01, 0.01, 1.0, 2.0 * kCell, 0.0, 0.0, 0.0));
   EXPECT_FALSE(ReturnShape(map, kCell).singleLayer(nearest(*map, {0.01, 0.01, 0.0})));
   EXPECT_TRUE(ReturnShape(map, 2.0 * kCell).singleLayer(nearest(*map, {0.01, 0.01, 0.0})));
+}
+
+// A voxel grid laid out in another frame, shifted against the input frame's: the grid
+// follows the returns (their centroids cluster at one phase of the columns), so that a
+// lattice at the columns' corners, whose float coordinates would straddle two columns, is
+// read as the surface it is.
+TEST(ReturnShape, TheGridFollowsReturnsShiftedAgainstTheInputFrame) {
+  for (const Eigen::Vector2d& shift : {Eigen::Vector2d(0.007, -0.004), Eigen::Vector2d(-0.01, -0.01)}) {
+    std::vector<Eigen::Vector3d> pts = groundWithStone();
+    for (auto& p : pts) p.head<2>() += shift;
+    const auto map = mapOf(pts);
+    const ReturnShape shape(map, kCell);
+    // The same grid: the offset is known up to whole columns.
+    const Eigen::Vector2d d = (shape.gridOffset() - shift) / kCell;
+    EXPECT_NEAR(d.x(), std::round(d.x()), 1e-3) << shape.gridOffset().transpose();
+    EXPECT_NEAR(d.y(), std::round(d.y()), 1e-3) << shape.gridOffset().transpose();
+    EXPECT_GT(shape.columnOccupancy(), 0.99);
+    EXPECT_TRUE(shape.singleLayer(nearest(*map, {0.61 + shift.x(), 0.61 + shift.y(), 0.2})));
+  }
+}
+
+// Returns anywhere in their columns (a map resampled at random): the input frame's grid.
+TEST(ReturnShape, ReturnsSpreadOverTheirColumnsKeepTheInputFramesGrid) {
+  SplitMix64 random(7);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = -50; i < 50; ++i)
+    for (int j = -50; j < 50; ++j)
+      pts.emplace_back((i + random.uniform()) * kCell, (j + random.uniform()) * kCell, 0.0);
+  const auto map = mapOf(pts);
+  const ReturnShape shape(map, kCell);
+  EXPECT_EQ(shape.gridOffset(), Eigen::Vector2d::Zero());
+  EXPECT_GT(shape.columnOccupancy(), 0.99);
+  EXPECT_TRUE(shape.singleLayer(nearest(*map, {0.01, 0.01, 0.0})));
 }
 
 TEST(ReturnShape, TwoThreadsAskingFindWhatOneFinds) {

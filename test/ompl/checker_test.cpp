@@ -495,6 +495,7 @@ class BodyChecker : public ::testing::Test {
     terrain = scene.terrain;
     si = scene.si;
     body.padding = 0.0;  // the bare box; PaddingWidensTheBoxAcrossTheHeading tests the margin
+    body.map_resolution = 0.05;  // the map's spacing
     checker = std::make_shared<TerrainValidityChecker>(si, terrain, std::make_shared<ObstacleSet>(), body, map);
   }
   ompl::base::ScopedState<> state(double x, double y) const {
@@ -573,6 +574,7 @@ TEST(BodyCheckerOnASlope, ATrunkUphillBlocksTheBoxDownToTheGround) {
   const SlopeScene scene = slopeScene(std::tan(radians(25.0)), 0.0, 0.05, {{2.0, 2.0, 0.05, 1.0}});
   ompl_layer::RobotBodyOptions body;
   body.padding = 0.0;
+  body.map_resolution = 0.05;  // the map's spacing
   const TerrainValidityChecker checker(scene.si, scene.terrain, std::make_shared<ObstacleSet>(), body, scene.map);
   ompl::base::ScopedState<> s(scene.si->getStateSpace());
   const double side_on = 1.5707963267948966;  // the box's width along the slope
@@ -877,6 +879,16 @@ TEST_F(StepChecker, BadStepOptionsAreRejectedByName) {
   rejects(0.15, 0.0, "map_resolution");
   rejects(0.15, std::numeric_limits<double>::infinity(), "map_resolution");
   rejects(0.15, std::nan(""), "map_resolution");
+}
+
+// A 5 cm map read on a 2 cm grid: its returns fill a sixth of the columns, and the step
+// test would read vegetation as a surface. Without steps the map is fine.
+TEST_F(BodyChecker, AMapSparserThanMapResolutionIsRejectedWithSteps) {
+  ompl_layer::RobotBodyOptions fine;
+  fine.map_resolution = 0.02;
+  expectRejected(si, terrain, map, fine, "map_resolution", "2 cm on a 5 cm map");
+  fine.step_height = fine.h_crit;
+  EXPECT_NO_THROW(TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), fine, map));
 }
 
 TEST_F(BodyChecker, TwoThreadsGetTheSameAnswers) {

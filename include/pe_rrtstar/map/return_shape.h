@@ -5,6 +5,9 @@
 
 #include "pe_rrtstar/map/point_cloud_map.h"
 
+#include <Eigen/Core>
+
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -39,6 +42,11 @@ class ReturnShape {
   /// occupied column and the disc's share the columns must cover.
   static constexpr double kLayerRadius = 4.0, kLayerDepth = 0.1, kLayerReturnsPerColumn = 1.5,
                           kLayerCoverage = 0.5;
+  /// The share of the 8 × 8 grid columns of the tile of the grid (a fixed 8 × 8 block of
+  /// columns) holding a cell's highest return that must hold a return for the cell to hold
+  /// single-layer points: where the map is sparser than its grid, vegetation's scattered
+  /// returns fill the columns about one each.
+  static constexpr double kLayerFill = 0.9;
 
   /// \throws InputError if map is null or map_resolution is not finite and > 0.
   ReturnShape(std::shared_ptr<const PointCloudMap> map, double map_resolution);
@@ -51,14 +59,41 @@ class ReturnShape {
   bool singleLayerCell(std::size_t c) const;
 
   double mapResolution() const { return resolution_; }
+  /// Where the grid's columns start, metres in the input frame: (0, 0) (the input frame's
+  /// own grid, as a voxel filter lays it out) unless the returns cluster at one phase of
+  /// the columns, in which case the grid is shifted so that they lie at the columns'
+  /// centres (a lattice of points at multiples of map_resolution would otherwise straddle
+  /// the column edges, float rounding scattering them over two columns).
+  const Eigen::Vector2d& gridOffset() const { return offset_; }
+
+  /// The median share of occupied columns in windows of 8 × 8 map-grid columns around
+  /// the highest return of up to 1024 index cells spread evenly over the map: near 1 on a
+  /// map sampled at map_resolution (a surface fills its columns), about (map_resolution /
+  /// spacing)² on one whose surfaces' returns lie `spacing` apart, where the single-layer
+  /// test reads vegetation as a surface (docs/design.md, "Steps").
+  double columnOccupancy() const { return occupancy_; }
 
  private:
   using Memo = std::unique_ptr<std::atomic<std::uint8_t>[]>;  // 0 unknown, 1 true, 2 false
+  using Column = std::array<std::int64_t, 2>;
+  static constexpr std::size_t kOccupancySamples = 1024;
+  static constexpr std::int64_t kFillWindow = 8;  // columns
+
+  void alignGrid();
+  Column columnOf(const Eigen::Vector3f& local) const;  // the grid column holding a local point
+  double fillFrom(const Column& corner) const;
+  Column tileOf(const Eigen::Vector3f& local) const;  // the kFillWindow-column tile of a local point
+  bool filledTile(const Eigen::Vector3f& local) const;
+  double medianOccupancy() const;
 
   std::shared_ptr<const PointCloudMap> map_;
   double resolution_;
   double columns_per_metre_;  // 1 / resolution_, for the hot column computation
-  Memo solid_, layer_, layer_cells_;
+  double occupancy_ = 0.0;
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();  // local → grid frame: origin − offset
+  Memo solid_, layer_, layer_cells_, filled_tiles_;
+  Column first_tile_{}, tiles_{};  // the tiles over the points' bounding box
 };
 
 }  // namespace pe_rrtstar
