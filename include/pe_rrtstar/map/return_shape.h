@@ -25,15 +25,18 @@ namespace pe_rrtstar {
 ///   cover at least half of the disc. A surface shows one return a column; vegetation at
 ///   step height two or more (its own and those under it), a stray return covers nothing
 ///   around it. First, and memoised per index cell, the returns of the point's whole index
-///   cell must hold no more than 1.5 a column: inside vegetation every point is ruled out
-///   at once.
+///   cell must hold no more than 1.5 a column (inside vegetation every point is ruled out
+///   at once), and 90% of the columns of the cell's tile of the grid (a fixed block of
+///   8 × 8 columns) must hold a return: on a map sparser than its grid, vegetation's
+///   scattered returns would fill the finer columns about one each.
 ///
-/// The map's grid has the side `map_resolution` (metres) and is aligned with the input
-/// frame's axes and origin, as PCL's VoxelGrid lays it out; the rule is meant for a map
+/// The map's grid has the side `map_resolution` (metres) and the input frame's axes; it
+/// starts at the input frame's origin, as PCL's VoxelGrid lays it out, unless the returns
+/// cluster at another phase of the columns (gridOffset()). The rule is meant for a map
 /// filtered to that grid (about one return per occupied voxel). Points are the map's
 /// local points (PointCloudMap::local()), by index. Thread-safe: concurrent callers may
 /// compute the same fact twice, never a different one. Memory: one byte per return for
-/// each fact and one per index cell.
+/// each fact, one per index cell and one per tile.
 class ReturnShape {
  public:
   /// Horizontal radius of the solid test and the drop below the point it looks for, metres.
@@ -42,10 +45,8 @@ class ReturnShape {
   /// occupied column and the disc's share the columns must cover.
   static constexpr double kLayerRadius = 4.0, kLayerDepth = 0.1, kLayerReturnsPerColumn = 1.5,
                           kLayerCoverage = 0.5;
-  /// The share of the 8 × 8 grid columns of the tile of the grid (a fixed 8 × 8 block of
-  /// columns) holding a cell's highest return that must hold a return for the cell to hold
-  /// single-layer points: where the map is sparser than its grid, vegetation's scattered
-  /// returns fill the columns about one each.
+  /// The share of its tile's columns that must hold a return for a cell to hold
+  /// single-layer points (the tile holding the cell's highest return).
   static constexpr double kLayerFill = 0.9;
 
   /// \throws InputError if map is null or map_resolution is not finite and > 0.
