@@ -53,6 +53,8 @@ bool memoised(std::atomic<std::uint8_t>& known, Compute&& compute) {
 // The mean resultant length of the fractional columns above which they cluster.
 constexpr double kClusteredPhase = 0.5;
 constexpr std::size_t kPhaseSamples = 1 << 16;
+// Columns across the map beyond which their indices would lose integer precision.
+constexpr double kMaxColumnsAcross = 1e12;
 
 std::unique_ptr<std::atomic<std::uint8_t>[]> unknown(std::size_t n) {
   return std::make_unique<std::atomic<std::uint8_t>[]>(n);  // value-initialised: 0
@@ -82,16 +84,23 @@ ReturnShape::ReturnShape(std::shared_ptr<const PointCloudMap> map, double map_re
   if (!(map_resolution > 0.0) || !std::isfinite(map_resolution))
     throw InputError("return shape: map_resolution must be finite and > 0 m (got " + std::to_string(map_resolution) +
                      ")");
+  const GridIndex2D& index = map_->local();
+  const double extent = std::max(index.upper().x() - index.lower().x(), index.upper().y() - index.lower().y());
+  if (!(extent * columns_per_metre_ <= kMaxColumnsAcross))
+    throw InputError("return shape: map_resolution " + std::to_string(map_resolution) + " m is too small for a map " +
+                     std::to_string(extent) + " m across");
   alignGrid();
   occupancy_ = medianOccupancy();
   solid_ = unknown(map_->size());
   layer_ = unknown(map_->size());
-  layer_cells_ = unknown(map_->local().cellCount());
-  const GridIndex2D& index = map_->local();
+  layer_cells_ = unknown(index.cellCount());
   first_tile_ = tileOf(Eigen::Vector3f(index.lower().x(), index.lower().y(), 0.0f));
   const Column last = tileOf(Eigen::Vector3f(index.upper().x(), index.upper().y(), 0.0f));
   tiles_ = {last[0] - first_tile_[0] + 1, last[1] - first_tile_[1] + 1};
-  filled_tiles_ = unknown(static_cast<std::size_t>(tiles_[0] * tiles_[1]));
+  // A tile's fact saves reading its window again for each of its cells; where the tiles
+  // outnumber the cells (a grid much finer than the map) each cell reads its own.
+  if (static_cast<double>(tiles_[0]) * static_cast<double>(tiles_[1]) <= static_cast<double>(index.cellCount()))
+    filled_tiles_ = unknown(static_cast<std::size_t>(tiles_[0] * tiles_[1]));
 }
 
 void ReturnShape::alignGrid() {
@@ -148,9 +157,11 @@ bool ReturnShape::filledTile(const Eigen::Vector3f& local) const {
   const Column t = tileOf(local);
   const std::int64_t i = std::clamp<std::int64_t>(t[0] - first_tile_[0], 0, tiles_[0] - 1);
   const std::int64_t j = std::clamp<std::int64_t>(t[1] - first_tile_[1], 0, tiles_[1] - 1);
-  return memoised(filled_tiles_[static_cast<std::size_t>(j * tiles_[0] + i)], [&] {
+  const auto filled = [&] {
     return fillFrom({(first_tile_[0] + i) * kFillWindow, (first_tile_[1] + j) * kFillWindow}) >= kLayerFill;
-  });
+  };
+  if (!filled_tiles_) return filled();
+  return memoised(filled_tiles_[static_cast<std::size_t>(j * tiles_[0] + i)], filled);
 }
 
 // Around the highest return of every stride-th occupied index cell.

@@ -130,6 +130,16 @@ TEST(ReturnShape, ReturnsSpreadOverTheirColumnsKeepTheInputFramesGrid) {
   EXPECT_TRUE(shape.singleLayer(nearest(*map, {0.01, 0.01, 0.0})));
 }
 
+// A grid a twentieth of the returns' spacing: more tiles than index cells (each cell then
+// reads its own window), nearly every column empty, no layer.
+TEST(ReturnShape, AGridFarFinerThanTheMapReadsNoLayer) {
+  const auto map = mapOf(groundWithStone());
+  const ReturnShape shape(map, 0.001);
+  EXPECT_LT(shape.columnOccupancy(), 0.05);
+  EXPECT_FALSE(shape.singleLayer(nearest(*map, {0.61, 0.61, 0.2})));
+  EXPECT_FALSE(shape.singleLayer(nearest(*map, {-0.59, -0.59, 0.0})));
+}
+
 TEST(ReturnShape, TwoThreadsAskingFindWhatOneFinds) {
   const auto map = mapOf(withGrass(groundWithStone()));
   const ReturnShape alone(map, kCell);
@@ -163,6 +173,12 @@ TEST(ReturnShape, BadArgumentsAreRejectedByName) {
     }
   }
   EXPECT_THROW(ReturnShape(nullptr, kCell), InputError);
+  try {
+    const ReturnShape shape(map, 1e-13);  // 3e13 columns across the map
+    ADD_FAILURE() << "accepted map_resolution 1e-13 m";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too small for a map"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

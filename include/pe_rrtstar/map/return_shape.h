@@ -36,7 +36,8 @@ namespace pe_rrtstar {
 /// filtered to that grid (about one return per occupied voxel). Points are the map's
 /// local points (PointCloudMap::local()), by index. Thread-safe: concurrent callers may
 /// compute the same fact twice, never a different one. Memory: one byte per return for
-/// each fact, one per index cell and one per tile.
+/// each fact, one per index cell and one per tile (while the tiles are no more than the
+/// index cells).
 class ReturnShape {
  public:
   /// Horizontal radius of the solid test and the drop below the point it looks for, metres.
@@ -49,7 +50,8 @@ class ReturnShape {
   /// single-layer points (the tile holding the cell's highest return).
   static constexpr double kLayerFill = 0.9;
 
-  /// \throws InputError if map is null or map_resolution is not finite and > 0.
+  /// \throws InputError if map is null, map_resolution is not finite and > 0, or the map
+  ///         spans more than 10^12 of its columns.
   ReturnShape(std::shared_ptr<const PointCloudMap> map, double map_resolution);
 
   /// Whether local point `i` (< map size) is solid.
