@@ -50,8 +50,8 @@ struct RobotBodyOptions {
   /// has all around its part above h_crit): map points more than flank_height above the
   /// S-Plane and within flank_reach, horizontally, of a solid rigid point are rigid too.
   /// A rigid point is solid (ReturnShape::solid) when no return within 0.1 m of it lies
-  /// more than 0.1 m below it: vegetation (a bush's top, a tall blade of grass) scatters its returns in depth, a
-  /// rock's cap does not. Metres; flank_reach 0 turns it off. On 200 unseen scenes it cut
+  /// more than 0.1 m below it: vegetation (a bush's top, a tall blade of grass) scatters
+  /// its returns in depth, a rock's cap does not. Metres; flank_reach 0 turns it off. On 200 unseen scenes it cut
   /// the paths within 0.3 m of a rock from 34 to 12 (docs/reliability.md).
   double flank_reach = 0.2;
   /// Returns lower than this above the S-Plane are the ground itself, not a flank. In
@@ -66,7 +66,8 @@ struct RobotBodyOptions {
   /// off. > 0.
   double step_height = 0.15;
   /// The map's point spacing, metres (the estimator's map_resolution): one surface layer
-  /// holds one return per map_resolution² of area. > 0.
+  /// holds one return per map_resolution² of area. With steps on, a map whose returns fill
+  /// less than half of this grid's columns (ReturnShape::columnOccupancy) is refused. > 0.
   double map_resolution = 0.02;
   double point_radius = 0.01;   ///< Radius of the capsule standing for one rigid map point.
   unsigned int yaw_samples = 8; ///< Headings tried for a state alone, evenly over [0, π).
