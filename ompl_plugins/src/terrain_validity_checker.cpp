@@ -3,6 +3,7 @@
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/map/grid_index_2d.h"
+#include "pe_rrtstar/map/near_points_2d.h"
 #include "pe_rrtstar/map/return_shape.h"
 #include "pe_rrtstar/ompl/body_collision.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
@@ -225,26 +226,22 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   if (tops.empty()) return;
   // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
   // this ends the query.
-  tops.erase(std::remove_if(tops.begin(), tops.end(),
-                            [&](const Eigen::Vector3f* t) { return !shape_->solid(static_cast<std::size_t>(t - first)); }),
-             tops.end());
-  if (tops.empty()) return;
-  std::sort(tops.begin(), tops.end(), [](const Eigen::Vector3f* a, const Eigen::Vector3f* b) { return a->x() < b->x(); });
-  const float reach_f = static_cast<float>(reach), reach2 = reach_f * reach_f;
-  const auto nearTop = [&](const Eigen::Vector3f& local) {
-    auto it = std::lower_bound(tops.begin(), tops.end(), local.x() - reach_f,
-                               [](const Eigen::Vector3f* t, float x) { return t->x() < x; });
-    for (; it != tops.end() && (*it)->x() <= local.x() + reach_f; ++it) {
-      const float dx = (*it)->x() - local.x(), dy = (*it)->y() - local.y();
-      if (dx * dx + dy * dy <= reach2) return true;
-    }
-    return false;
+  std::vector<Eigen::Vector2f> solid_tops;
+  for (const Eigen::Vector3f* t : tops)
+    if (shape_->solid(static_cast<std::size_t>(t - first))) solid_tops.push_back(t->head<2>());
+  if (solid_tops.empty()) return;
+  const NearPoints2D near_top(solid_tops, static_cast<float>(reach));
+  // The disc itself, and in it only the cells within reach of a solid top: a trunk's or a
+  // rock's flank covers a small part of the disc, the low vegetation around it the rest.
+  const GridIndex2D& index = map_->local();
+  const auto flankFloor = [&](std::size_t cell) {
+    const auto [lower, upper] = index.cellBox(cell);
+    return near_top.mayReach(lower, upper) ? body_.flank_height : std::numeric_limits<double>::infinity();
   };
-  // The scan of `radius` itself keeps only the disc's points (inside()'s test).
-  const auto flankFloor = [&](std::size_t) { return body_.flank_height; };
   scan(radius, body_.flank_height, flankFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     // A step's own points inside the disc were passed on by the first scan.
-    if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && nearTop(local)) f(local, p);
+    if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && near_top.near(local.x(), local.y()))
+      f(local, p);
   });
 }
 

@@ -5,4 +5,5 @@ target_sources(pe_rrtstar_core PRIVATE
   cloud_file_writer.cpp
   floor_grid.cpp
   return_shape.cpp
+  near_points_2d.cpp
   point_cloud_map.cpp)

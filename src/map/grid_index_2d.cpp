@@ -100,12 +100,7 @@ void GridIndex2D::sortHighestFirst(std::uint32_t begin, std::uint32_t end) {
   }
 }
 
-std::int64_t GridIndex2D::cellCoordinate(float offset, float inv_cell, std::int64_t n) {
-  const double c = std::floor(static_cast<double>(offset) * inv_cell);
-  if (c < -1.0) return -1;
-  if (c > static_cast<double>(n)) return n;
-  return static_cast<std::int64_t>(c);
-}
+
 
 void GridIndex2D::radiusQuery(float x, float y, float r, std::vector<Point>& out) const {
   forEachInRadius(x, y, r, [&out](const Point& p) { out.push_back(p); });

@@ -119,11 +119,6 @@ void ReturnShape::alignGrid() {
   offset_ = offset;
 }
 
-ReturnShape::Column ReturnShape::columnOf(const Eigen::Vector3f& local) const {
-  return {static_cast<std::int64_t>(std::floor((static_cast<double>(local.x()) + shift_.x()) * columns_per_metre_)),
-          static_cast<std::int64_t>(std::floor((static_cast<double>(local.y()) + shift_.y()) * columns_per_metre_))};
-}
-
 // The share of occupied columns among the kFillWindow × kFillWindow grid columns from
 // `corner` up: a window of the grid has no edge bias, which a share of an index cell's
 // columns would have (the cell cuts columns).

@@ -392,6 +392,34 @@ TEST(GridIndex2D, MedianOccupiedDensityIsThatOfTheTypicalCellWithPoints) {
   EXPECT_EQ(GridIndex2D().medianOccupiedDensity(), 0.0);
 }
 
+// Every cell's box holds its points; an inner cell's is the cell's own square (and the
+// margin), the border cells' reach outwards.
+TEST(GridIndex2D, CellBoxesHoldTheirPoints) {
+  const auto pts = randomPoints(5000, 10.0f, 4);
+  const GridIndex2D index(pts, 0.3);
+  int inner = 0;
+  for (std::size_t c = 0; c < index.cellCount(); ++c) {
+    const auto [lower, upper] = index.cellBox(c);
+    for (const Eigen::Vector3f* p = index.cellBegin(c); p != index.cellEnd(c); ++p) {
+      ASSERT_GE(p->x(), lower.x());
+      ASSERT_LE(p->x(), upper.x());
+      ASSERT_GE(p->y(), lower.y());
+      ASSERT_LE(p->y(), upper.y());
+      ASSERT_EQ(index.cellOf(p->x(), p->y()), c);
+    }
+    if (lower.minCoeff() > -1e29 && upper.maxCoeff() < 1e29) {
+      ++inner;
+      EXPECT_NEAR(upper.x() - lower.x(), 0.3, 3e-3);
+      EXPECT_NEAR(upper.y() - lower.y(), 0.3, 3e-3);
+    }
+  }
+  EXPECT_GT(inner, 400);
+  const auto [lower, upper] = index.cellBox(0);
+  EXPECT_EQ(lower.x(), -1e30);
+  EXPECT_EQ(lower.y(), -1e30);
+  EXPECT_LT(upper.x(), 1.0);
+}
+
 TEST(GridIndex2D, EmptyAndSinglePointIndexes) {
   const GridIndex2D empty({}, 0.0);
   std::vector<Eigen::Vector3f> got;

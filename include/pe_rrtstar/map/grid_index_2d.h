@@ -2,6 +2,8 @@
 /// \file
 /// A uniform 2D grid over points in a local frame, answering vertical-cylinder queries.
 
+#include "pe_rrtstar/common/integer_floor.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -98,15 +100,37 @@ class GridIndex2D {
   /// The points of grid cell `c` (< cellCount()), highest first.
   const Point* cellBegin(std::size_t c) const { return points_.data() + cell_start_[c]; }
   const Point* cellEnd(std::size_t c) const { return points_.data() + cell_start_[c + 1]; }
+  /// Lower-left and upper-right corner of grid cell `c` (< cellCount()), metres in the local
+  /// frame, widened by the queries' rounding margin so that every point of the cell lies in
+  /// it; a border cell's box reaches ±1e30 outwards (it holds the points clamped into it).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> cellBox(std::size_t c) const {
+    const auto cx = static_cast<std::int64_t>(c) % nx_, cy = static_cast<std::int64_t>(c) / nx_;
+    const auto [xlo, xhi] = cellEdges(cx, nx_, lower_.x());
+    const auto [ylo, yhi] = cellEdges(cy, ny_, lower_.y());
+    return {{xlo, ylo}, {xhi, yhi}};
+  }
 
  private:
+  // What the queries widen a cell's box by for the rounding of float coordinates, metres.
+  double edgeMargin() const { return 1e-3 + 1e-6 * cell_size_; }
+  // The edges of cell k of `count` along an axis starting at `lower`, widened by
+  // edgeMargin(); the border cells' reach outwards to ±1e30.
+  std::pair<double, double> cellEdges(std::int64_t k, std::int64_t count, float lower) const {
+    return {k == 0 ? -1e30 : lower + k * cell_size_ - edgeMargin(),
+            k == count - 1 ? 1e30 : lower + (k + 1) * cell_size_ + edgeMargin()};
+  }
   // Calls f for cell c's points with floor <= z < ceiling within sqrt(r2) of (x, y).
   template <class F>
   void visitCell(std::size_t c, double floor, double ceiling, float x, float y, float r2, F& f) const;
   // Sorts points_[begin, end) by z, highest first, stably.
   void sortHighestFirst(std::uint32_t begin, std::uint32_t end);
   // Cell coordinate, clamped to [-1, n] so that far-away queries cannot overflow.
-  static std::int64_t cellCoordinate(float offset, float inv_cell, std::int64_t n);
+  static std::int64_t cellCoordinate(float offset, float inv_cell, std::int64_t n) {
+    const double c = static_cast<double>(offset) * inv_cell;
+    if (!(c >= -1.0)) return -1;  // also NaN
+    if (c >= static_cast<double>(n)) return n;
+    return floorToInt(c);
+  }
   std::int64_t cellX(float x) const { return cellCoordinate(x - lower_.x(), inv_cell_, nx_); }
   std::int64_t cellY(float y) const { return cellCoordinate(y - lower_.y(), inv_cell_, ny_); }
 
@@ -167,17 +191,13 @@ void GridIndex2D::forEachInRadiusAbove(float x, float y, float r, FloorOfCell&& 
   const std::int64_t y0 = cellY(y - r), y1 = cellY(y + r);
   if (x1 < 0 || y1 < 0 || x0 >= nx_ || y0 >= ny_) return;
   const float r2 = r * r;
-  const double cell = cell_size_, margin = 1e-3 + 1e-6 * cell_size_;
   for (std::int64_t cy = std::max<std::int64_t>(y0, 0); cy <= std::min(y1, ny_ - 1); ++cy) {
     const std::int64_t row = cy * nx_;
-    // Border cells also hold the points clamped into them: their box reaches the bounds.
-    const double ylo = cy == 0 ? -1e30 : lower_.y() + cy * cell - margin;
-    const double yhi = cy == ny_ - 1 ? 1e30 : lower_.y() + (cy + 1) * cell + margin;
+    const auto [ylo, yhi] = cellEdges(cy, ny_, lower_.y());
     for (std::int64_t cx = std::max<std::int64_t>(x0, 0); cx <= std::min(x1, nx_ - 1); ++cx) {
       const std::size_t c = static_cast<std::size_t>(row + cx);
       if (cell_start_[c] == cell_start_[c + 1]) continue;
-      const double xlo = cx == 0 ? -1e30 : lower_.x() + cx * cell - margin;
-      const double xhi = cx == nx_ - 1 ? 1e30 : lower_.x() + (cx + 1) * cell + margin;
+      const auto [xlo, xhi] = cellEdges(cx, nx_, lower_.x());
       visitCell(c, floor_of_cell(Eigen::Vector2d(xlo, ylo), Eigen::Vector2d(xhi, yhi)),
                 std::numeric_limits<double>::infinity(), x, y, r2, f);
     }
@@ -203,23 +223,18 @@ void GridIndex2D::forEachInRadiusNearPlaneByCell(float x, float y, float r, cons
   const std::int64_t y0 = std::max<std::int64_t>(cellY(y - r), 0), y1 = std::min(cellY(y + r), ny_ - 1);
   if (x1 < x0 || y1 < y0) return;
   const float r2 = r * r;
-  const double cell = cell_size_, margin = 1e-3 + 1e-6 * cell_size_, inverse_nz = 1.0 / n.z();
-  // Over a cell's box n.xy·(xy − c.xy) lies between the sums of each axis' smaller and
-  // larger corner term. Border cells also hold the points clamped into them: their box
-  // reaches the bounds.
-  const auto edges = [&](std::int64_t k, std::int64_t count, float lower) {
-    return std::pair<double, double>{k == 0 ? -1e30 : lower + k * cell - margin,
-                                     k == count - 1 ? 1e30 : lower + (k + 1) * cell + margin};
-  };
+  const double margin = edgeMargin(), inverse_nz = 1.0 / n.z();
+  // Over a cell's box (cellEdges) n.xy·(xy − c.xy) lies between the sums of each axis'
+  // smaller and larger corner term.
   const auto terms = [](double a, std::pair<double, double> e, double centre) {
     const double u = a * (e.first - centre), v = a * (e.second - centre);
     return std::pair<double, double>{std::min(u, v), std::max(u, v)};
   };
   std::vector<std::pair<double, double>> column(static_cast<std::size_t>(x1 - x0 + 1));
   for (std::int64_t cx = x0; cx <= x1; ++cx)
-    column[static_cast<std::size_t>(cx - x0)] = terms(n.x(), edges(cx, nx_, lower_.x()), c.x());
+    column[static_cast<std::size_t>(cx - x0)] = terms(n.x(), cellEdges(cx, nx_, lower_.x()), c.x());
   for (std::int64_t cy = y0; cy <= y1; ++cy) {
-    const auto [ylo, yhi] = edges(cy, ny_, lower_.y());
+    const auto [ylo, yhi] = cellEdges(cy, ny_, lower_.y());
     // The columns whose cells reach the disc in this row.
     const double dy = std::max({0.0, ylo - y, y - yhi});
     if (dy > r) continue;

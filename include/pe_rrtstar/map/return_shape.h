@@ -3,6 +3,7 @@
 /// Facts about the shape of the returns around each map point: solid or not, one surface
 /// layer or not. They depend on the map alone, so each is computed once.
 
+#include "pe_rrtstar/common/integer_floor.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
 
 #include <Eigen/Core>
@@ -83,7 +84,13 @@ class ReturnShape {
   static constexpr std::int64_t kFillWindow = 8;  // columns
 
   void alignGrid();
-  Column columnOf(const Eigen::Vector3f& local) const;  // the grid column holding a local point
+  // The grid column holding a local point; inline, as the single-layer test takes it for
+  // every return around each point it decides. Finite: the map's points are, and the
+  // constructor bounds the columns across the map.
+  Column columnOf(const Eigen::Vector3f& local) const {
+    return {floorToInt((static_cast<double>(local.x()) + shift_.x()) * columns_per_metre_),
+            floorToInt((static_cast<double>(local.y()) + shift_.y()) * columns_per_metre_)};
+  }
   double fillFrom(const Column& corner) const;
   Column tileOf(const Eigen::Vector3f& local) const;  // the kFillWindow-column tile of a local point
   bool filledTile(const Eigen::Vector3f& local) const;

@@ -2,6 +2,7 @@
 /// \file
 /// Edge validation on estimated terrain at a fixed spatial resolution.
 
+#include "pe_rrtstar/common/integer_floor.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 
 #include <ompl/base/MotionValidator.h>
@@ -85,7 +86,7 @@ class TerrainMotionValidator : public ompl::base::MotionValidator {
   Eigen::Vector2d cellCoordinates(const Eigen::Vector2d& p) const;
   /// The index of the cell at cell coordinates u (their integer parts). \pre |u| < kMaxCells.
   static std::array<std::int64_t, 2> cellIndex(const Eigen::Vector2d& u) {
-    return {static_cast<std::int64_t>(std::floor(u.x())), static_cast<std::int64_t>(std::floor(u.y()))};
+    return {floorToInt(u.x()), floorToInt(u.y())};
   }
   /// How far a body point may be from its cell's node: the cell's half-diagonal, metres.
   double reach() const { return resolution_; }
