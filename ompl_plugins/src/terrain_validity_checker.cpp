@@ -71,8 +71,9 @@ void RobotBodyOptions::validate() const {
   requirePositive("point_radius", point_radius);
   if (!(padding >= 0.0) || !std::isfinite(padding))
     throw InputError("robot body: padding must be finite and >= 0 (got " + std::to_string(padding) + ")");
-  if (!(flank_reach >= 0.0) || !std::isfinite(flank_reach))
-    throw InputError("robot body: flank_reach must be finite and >= 0 m (got " + std::to_string(flank_reach) + ")");
+  // The bound keeps the flank's reach a finite float (the map's local frame is float).
+  if (!(flank_reach >= 0.0 && flank_reach <= 1000.0))
+    throw InputError("robot body: flank_reach must lie in [0, 1000] m (got " + std::to_string(flank_reach) + ")");
   if (!(flank_height >= 0.0 && flank_height < h_crit))
     throw InputError("robot body: flank_height must lie in [0, h_crit) m (got " + std::to_string(flank_height) +
                      ", h_crit " + std::to_string(h_crit) + ")");

@@ -743,6 +743,8 @@ TEST_F(FlankChecker, ReturnsNearASolidTopCountOnlyAboveFlankHeightAndWithinReach
     EXPECT_TRUE(checker(0.0).isValid(at.get(), side_on)) << x;
     EXPECT_EQ(checker(0.25).isValid(at.get(), side_on), !solid) << x;  // the 0.1 m ring, 0.2 m out
     EXPECT_TRUE(checker(0.15).isValid(at.get(), side_on)) << x;       // beyond reach
+    // The longest reach allowed: the dome's and the slab's solid tops reach both rings.
+    EXPECT_FALSE(checker(1000.0).isValid(at.get(), side_on)) << x;
     EXPECT_TRUE(checker(0.0).isValid(nearer.get(), side_on)) << x;
     EXPECT_TRUE(checker(0.15).isValid(nearer.get(), side_on)) << x;  // the 0.03 m ring: below flank_height
   }
@@ -771,6 +773,7 @@ TEST_F(FlankChecker, BadFlankOptionsAreRejectedByName) {
   rejects(-0.1, 0.05, "flank_reach");
   rejects(std::nan(""), 0.05, "flank_reach");
   rejects(std::numeric_limits<double>::infinity(), 0.05, "flank_reach");
+  rejects(1e39, 0.05, "flank_reach");  // no float
   rejects(0.2, -0.01, "flank_height");
   rejects(0.2, 0.3, "flank_height");  // h_crit: no point would lie between the two
   rejects(0.2, std::nan(""), "flank_height");
