@@ -218,18 +218,14 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     const float dx = local.x() - qx, dy = local.y() - qy;
     return dx * dx + dy * dy <= r2;
   };
-  std::vector<const Eigen::Vector3f*> tops;  // into the map's points
+  // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
+  // none is, and that ends the query.
+  std::vector<Eigen::Vector2f> solid_tops;
   scan(radius + reach, step, topFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     if (!rigidTop(local, h)) return;
-    tops.push_back(&local);
+    if (shape_->solid(static_cast<std::size_t>(&local - first))) solid_tops.push_back(local.head<2>());
     if (inside(local)) f(local, p);
   });
-  if (tops.empty()) return;
-  // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
-  // this ends the query.
-  std::vector<Eigen::Vector2f> solid_tops;
-  for (const Eigen::Vector3f* t : tops)
-    if (shape_->solid(static_cast<std::size_t>(t - first))) solid_tops.push_back(t->head<2>());
   if (solid_tops.empty()) return;
   const NearPoints2D near_top(solid_tops, static_cast<float>(reach));
   // The disc itself, and in it only the cells within reach of a solid top: a trunk's or a

@@ -100,8 +100,6 @@ void GridIndex2D::sortHighestFirst(std::uint32_t begin, std::uint32_t end) {
   }
 }
 
-
-
 void GridIndex2D::radiusQuery(float x, float y, float r, std::vector<Point>& out) const {
   forEachInRadius(x, y, r, [&out](const Point& p) { out.push_back(p); });
 }

@@ -58,16 +58,13 @@ bool NearPoints2D::anyWithin(std::int64_t i, std::int64_t j, float x, float y) c
 }
 
 bool NearPoints2D::near(float x, float y) const {
-  if (points_.empty()) return false;
-  const double u = (static_cast<double>(x) - lower_.x()) * per_metre_;
-  const double v = (static_cast<double>(y) - lower_.y()) * per_metre_;
-  // A point within reach lies in the query's bucket or a neighbour (side_ > reach).
-  if (!(u > -2.0 && v > -2.0 && u < static_cast<double>(buckets_[0]) + 1.0 && v < static_cast<double>(buckets_[1]) + 1.0))
-    return false;  // also NaN
-  const std::int64_t i = floorToInt(u), j = floorToInt(v);
-  for (std::int64_t b = std::max<std::int64_t>(j - 1, 0); b <= std::min(j + 1, buckets_[1] - 1); ++b)
-    for (std::int64_t a = std::max<std::int64_t>(i - 1, 0); a <= std::min(i + 1, buckets_[0] - 1); ++a)
-      if (anyWithin(a, b, x, y)) return true;
+  if (points_.empty() || !std::isfinite(x) || !std::isfinite(y)) return false;
+  // A point within reach lies in a bucket overlapping [x − side, x + side] (side_ > reach).
+  const auto [i0, i1] = bucketsOver(static_cast<double>(x) - side_, static_cast<double>(x) + side_, 0);
+  const auto [j0, j1] = bucketsOver(static_cast<double>(y) - side_, static_cast<double>(y) + side_, 1);
+  for (std::int64_t j = j0; j <= j1; ++j)
+    for (std::int64_t i = i0; i <= i1; ++i)
+      if (anyWithin(i, j, x, y)) return true;
   return false;
 }
 

@@ -51,8 +51,9 @@ struct RobotBodyOptions {
   /// S-Plane and within flank_reach, horizontally, of a solid rigid point are rigid too.
   /// A rigid point is solid (ReturnShape::solid) when no return within 0.1 m of it lies
   /// more than 0.1 m below it: vegetation (a bush's top, a tall blade of grass) scatters
-  /// its returns in depth, a rock's cap does not. Metres, at most 1000; 0 turns it off. On 200 unseen scenes it cut
-  /// the paths within 0.3 m of a rock from 34 to 12 (docs/reliability.md).
+  /// its returns in depth, a rock's cap does not. Metres, at most 1000; 0 turns it off.
+  /// On 200 unseen scenes it cut the paths within 0.3 m of a rock from 34 to 12
+  /// (docs/reliability.md).
   double flank_reach = 0.2;
   /// Returns lower than this above the S-Plane are the ground itself, not a flank. In
   /// [0, h_crit), metres.
