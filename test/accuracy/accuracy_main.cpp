@@ -20,6 +20,13 @@ void row(const char* preset, const char* what, const study::ModeErrors& m) {
               degrees(m.rmse_pitch), m.no_surface);
 }
 
+std::string vegetationRow(const std::string& preset, const char* kind, const study::VegetationErrors& v) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %.1f | %+.1f | %+.1f | %.1f |", preset.c_str(), kind, v.points,
+                100.0 * v.mean_true, 100.0 * v.bias_true, 100.0 * v.bias_visible, 100.0 * v.rmse_visible);
+  return buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,9 +55,10 @@ int main(int argc, char** argv) {
   }
   std::printf("| preset | estimate | points | z RMSE (cm) | roll RMSE (°) | pitch RMSE (°) | no surface |\n"
               "| --- | --- | --- | --- | --- | --- | --- |\n");
-  std::vector<std::string> obstacle_rows;
+  std::vector<std::string> obstacle_rows, vegetation_rows;
   for (const auto& preset : presets) {
     std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
+    std::vector<study::VegetationErrors> grass_height, bush_height;
     std::size_t trunk_q = 0, trunk_f = 0, grass_q = 0, grass_f = 0;
     double seconds = 0.0;
     for (int s = first_seed; s < first_seed + seeds; ++s) {
@@ -61,6 +69,8 @@ int main(int argc, char** argv) {
       pe_near.push_back(a.pe_near);
       pro_near.push_back(a.pro_near);
       pe_lattice_far.push_back(a.pe_lattice_far);
+      grass_height.push_back(a.grass_height);
+      bush_height.push_back(a.bush_height);
       trunk_q += a.trunk_queries;
       trunk_f += a.trunk_flagged;
       grass_q += a.grass_queries;
@@ -79,9 +89,15 @@ int main(int argc, char** argv) {
                   trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,
                   pe.points ? 1e6 * seconds / pe.points : 0.0);
     obstacle_rows.push_back(buf);
+    vegetation_rows.push_back(vegetationRow(preset, "grass", study::pool(grass_height)));
+    vegetation_rows.push_back(vegetationRow(preset, "bush", study::pool(bush_height)));
   }
   std::printf("\n| preset | trunk queries flagged | grass ≤ 0.25 m flagged | mean pe estimate (cold) |\n"
               "| --- | --- | --- | --- |\n");
   for (const auto& r : obstacle_rows) std::printf("%s\n", r.c_str());
+  std::printf("\n| preset | vegetation | points | mean true height (cm) | h − true height, mean (cm) | "
+              "h − visible top, mean (cm) | h − visible top, RMSE (cm) |\n"
+              "| --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const auto& r : vegetation_rows) std::printf("%s\n", r.c_str());
   return 0;
 }

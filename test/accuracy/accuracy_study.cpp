@@ -36,6 +36,27 @@ struct Accumulator {
   }
 };
 
+// Sums of VegetationErrors' terms.
+struct VegetationAccumulator {
+  std::size_t n = 0;
+  double height = 0.0, e_true = 0.0, e_visible = 0.0, e2_visible = 0.0;
+
+  void add(const TerrainEstimate& e, const VegetationSample& v) {
+    if (!e.has_surface) return;
+    const double visible = e.vegetation_height - (v.height - v.penetration);
+    height += v.height;
+    e_true += e.vegetation_height - v.height;
+    e_visible += visible;
+    e2_visible += visible * visible;
+    ++n;
+  }
+
+  VegetationErrors result() const {
+    const double k = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
+    return {n, height * k, e_true * k, e_visible * k, std::sqrt(e2_visible * k)};
+  }
+};
+
 double distanceToDrive(const Scene& scene, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& q : scene.true_drive) best = std::min(best, (q - p).norm());
@@ -79,12 +100,14 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   out.preset = preset;
   out.seed = seed;
   Accumulator pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
+  VegetationAccumulator grass_height, bush_height;
   double seconds = 0.0;
   SplitMix64 rng(mixSeed(seed, 0xACC));
   const Eigen::Vector2d lo = scene.lower.array() + 0.5, hi = scene.upper.array() - 0.5;
   for (int i = 0; i < 4000; ++i) {
     const Eigen::Vector2d p(lo.x() + (hi.x() - lo.x()) * rng.uniform(), lo.y() + (hi.y() - lo.y()) * rng.uniform());
-    const double veg = truth.vegetation(p.x(), p.y()).height;
+    const VegetationSample vegetation = truth.vegetation(p.x(), p.y());
+    const double veg = vegetation.height;
     const double d = distanceToDrive(scene, p);
     if (veg <= 0.02 || d > 10.0 || truth.trunkAt(p.x(), p.y()) >= 0 || truth.rockAt(p.x(), p.y()) >= 0) continue;
     bool near_obstacle = false;
@@ -94,6 +117,8 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
     const TerrainEstimate e = pe.estimate(p.x(), p.y());
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pe_far.add(e, truth);
+    if (vegetation.kind == VegetationKind::kGrass) grass_height.add(e, vegetation);
+    if (vegetation.kind == VegetationKind::kBush) bush_height.add(e, vegetation);
     pf_far.add(pf.estimate(p.x(), p.y()), truth);
     pro_far.add(pro.estimate(p.x(), p.y()), truth);
     pe_lattice_far.add(pe_lattice.estimate(p.x(), p.y()), truth);
@@ -120,6 +145,8 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   out.pro_far = pro_far.result();
   out.pe_near = pe_near.result();
   out.pe_lattice_far = pe_lattice_far.result();
+  out.grass_height = grass_height.result();
+  out.bush_height = bush_height.result();
   out.pro_near = pro_near.result();
   out.estimate_seconds = seconds;
   return out;
@@ -161,6 +188,25 @@ ModeErrors pool(const std::vector<ModeErrors>& parts) {
   out.rmse_z = std::sqrt(z2 * k);
   out.rmse_roll = std::sqrt(r2 * k);
   out.rmse_pitch = std::sqrt(p2 * k);
+  return out;
+}
+
+VegetationErrors pool(const std::vector<VegetationErrors>& parts) {
+  VegetationErrors out;
+  double e2 = 0.0;
+  for (const auto& v : parts) {
+    const double n = static_cast<double>(v.points);
+    out.mean_true += v.mean_true * n;
+    out.bias_true += v.bias_true * n;
+    out.bias_visible += v.bias_visible * n;
+    e2 += v.rmse_visible * v.rmse_visible * n;
+    out.points += v.points;
+  }
+  const double k = out.points > 0 ? 1.0 / static_cast<double>(out.points) : 0.0;
+  out.mean_true *= k;
+  out.bias_true *= k;
+  out.bias_visible *= k;
+  out.rmse_visible = std::sqrt(e2 * k);
   return out;
 }
 

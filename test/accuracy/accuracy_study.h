@@ -19,6 +19,18 @@ struct ModeErrors {
   double rmse_pitch = 0.0;    ///< rad.
 };
 
+/// Errors of the vegetation height h = z_Surf − z_S (TerrainEstimate::vegetation_height)
+/// on one kind of vegetation, against the scene's true height and against its visible top:
+/// the true height less the kind's penetration, the mean depth of a return below the top
+/// (VegetationSample), where the Surf-Plane through the returns lies.
+struct VegetationErrors {
+  std::size_t points = 0;      ///< Queries with a surface on this kind.
+  double mean_true = 0.0;      ///< Mean true height, m.
+  double bias_true = 0.0;      ///< Mean of h − true height, m.
+  double bias_visible = 0.0;   ///< Mean of h − (true height − penetration), m.
+  double rmse_visible = 0.0;   ///< RMS of the same, m.
+};
+
 /// The study's result on one scene.
 struct SceneAccuracy {
   std::string preset;
@@ -28,6 +40,7 @@ struct SceneAccuracy {
   /// pe read on the plane radius's terrain lattice (LatticeTerrainEstimator), at pe_far's
   /// points: what a tree vertex sees with terrain_on_lattice.
   ModeErrors pe_lattice_far;
+  VegetationErrors grass_height, bush_height;  ///< pe's h at pe_far's points, by kind.
   std::size_t trunk_queries = 0;          ///< Inside a trunk or within plane_radius of it.
   std::size_t trunk_flagged = 0;          ///< ... flagged as obstacle or without surface.
   std::size_t grass_queries = 0;          ///< Grass ≤ 0.25 m, no obstacle or bush in the disc.
@@ -49,5 +62,8 @@ std::vector<double> mapEdgeAngleErrors(const std::string& preset, std::uint64_t 
 
 /// RMSE over several scenes' errors, weighted by their point counts.
 ModeErrors pool(const std::vector<ModeErrors>& parts);
+
+/// Means and RMSE over several scenes' vegetation errors, weighted by their point counts.
+VegetationErrors pool(const std::vector<VegetationErrors>& parts);
 
 }  // namespace pe_rrtstar::study

@@ -30,6 +30,21 @@ TEST_P(AccuracyOnPreset, ObstacleAndHeightTargetsAngleBounds) {
   EXPECT_LE(a.pe_far.rmse_pitch, radians(5.0));
 }
 
+// The vegetation height h = z_Surf − z_S that ObsCheck and τ read, against the truth. The
+// Surf-Plane lies on the returns, a penetration depth below the grass's true top (the
+// generator's sensor model, docs/scenes.md), so h reads that visible top; its error there is
+// the two planes' height errors, held to issue 5's height target (3 cm) like the support's.
+TEST_P(AccuracyOnPreset, VegetationHeightReadsTheVisibleTop) {
+  const SceneAccuracy a = runScene(GetParam(), 1, EstimatorParameters{});
+  const VegetationErrors& g = a.grass_height;
+  ASSERT_GT(g.points, 100u);
+  std::cout << "  " << GetParam() << ": grass " << g.mean_true << " m, h − true height " << g.bias_true
+            << " m, h − visible top " << g.bias_visible << " m (RMSE " << g.rmse_visible << " m)\n";
+  EXPECT_LE(std::abs(g.bias_visible), 0.03);
+  EXPECT_LE(g.rmse_visible, 0.03);
+  EXPECT_LT(g.bias_true, 0.0) << "the true top is above the returns";
+}
+
 // Seed 1 of the preset with the default parameters and with one switch flipped.
 struct Flipped {
   SceneAccuracy defaults, flipped;
