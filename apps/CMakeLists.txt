@@ -4,6 +4,7 @@ add_executable(perrt
   perrt/surf_command.cpp
   perrt/scene_command.cpp
   perrt/eval_command.cpp
+  perrt/reachable_command.cpp
   perrt/estimate_command.cpp
   perrt/planning.cpp
   perrt/plan_command.cpp

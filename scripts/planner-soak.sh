@@ -13,8 +13,11 @@
 #  - runs with no exact path within TIME_LIMIT (listed NOT EXACT with how many points of the
 #    goal region pass the checks at the end, report.json's goal_region: none means the
 #    region is closed to every path; or NO PATH, with the planner's last line, when it wrote
-#    no report), and exact runs planned from an escaped start (START ESCAPE: the start
-#    failed the checks, [problem] start_escape);
+#    no report), each with the truth's answer (`perrt reachable`: whether the ground truth
+#    holds a walk from the start to the goal region by the scene's s_crit, h_crit and half
+#    the robot's width, and the gentlest walk's steepest slope); those with a true walk are
+#    counted apart, as the planner's misses; and exact runs planned from an escaped start
+#    (START ESCAPE: the start failed the checks, [problem] start_escape);
 #  - runs skipped because the generator refused their scene (NO SCENE, with its message:
 #    e.g. no drivable drive on a small, cluttered scene);
 #  - UNSAFE exact paths against the scene's ground truth (`perrt eval`): an obstacle lies
@@ -47,7 +50,22 @@ for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
-crashes=0 bad=0 exact=0 failed=0 between=0 unsafe=0 escapes=0 skipped=0
+crashes=0 bad=0 exact=0 failed=0 missed=0 between=0 unsafe=0 escapes=0 skipped=0
+# The truth's answer for scene $1 (perrt reachable), one phrase; counts a miss when it has a walk.
+truth() {
+  local answer
+  answer=$("$perrt" reachable --scene "$work/$1" 2>&1 | python3 -c '
+import json, sys
+try:
+    j = json.load(sys.stdin)
+except ValueError:
+    print("truth: unknown"); sys.exit()
+b = j["bottleneck_slope_deg"]
+steepest = "closed by vegetation or obstacles" if b is None else "steepest %.1f deg" % b
+print(("a true walk" if j["reachable"] else "no true walk") + ", " + steepest)')
+  case "$answer" in "a true walk"*) missed=$((missed + 1)) ;; esac
+  truth_answer="$answer"
+}
 for ((i = 0; i < runs; ++i)); do
   preset="${presets[$((i % ${#presets[@]}))]}"
   scene_seed=$((first_scene + (i / ${#presets[@]}) % scenes))
@@ -69,7 +87,10 @@ for ((i = 0; i < runs; ++i)); do
   if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then
     echo "CRASH: $p seed $seed exit $rc"; tail -5 "$work/log"; crashes=$((crashes + 1)); continue
   fi
-  [ -f "$out/report.json" ] || { echo "NO PATH: $p seed $seed: $(tail -1 "$work/log")"; failed=$((failed + 1)); continue; }
+  if [ ! -f "$out/report.json" ]; then
+    truth "$p"
+    echo "NO PATH: $p seed $seed: $(tail -1 "$work/log") [$truth_answer]"; failed=$((failed + 1)); continue
+  fi
   verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
 import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
@@ -124,7 +145,7 @@ print("check-escaped" if escaped else "check")
 PY
 )
   case "$verdict" in
-    not-exact*) echo "NOT EXACT: $p seed $seed (${verdict#not-exact: })"; failed=$((failed + 1)); continue ;;
+    not-exact*) truth "$p"; echo "NOT EXACT: $p seed $seed (${verdict#not-exact: }) [$truth_answer]"; failed=$((failed + 1)); continue ;;
     check) ;;
     check-escaped) echo "START ESCAPE: $p seed $seed"; escapes=$((escapes + 1)) ;;
     *) echo "INVALID EXACT PATH: $p seed $seed: $verdict"; bad=$((bad + 1)); continue ;;
@@ -172,6 +193,6 @@ PY
   esac
   rm -rf "$out"
 done
-echo "runs $runs (skipped for want of a scene $skipped): exact $exact (from an escaped start $escapes), not exact $failed, crashes $crashes, invalid exact paths $bad;" \
+echo "runs $runs (skipped for want of a scene $skipped): exact $exact (from an escaped start $escapes), not exact $failed (with a true walk $missed), crashes $crashes, invalid exact paths $bad;" \
   "unsafe against the ground truth $unsafe, tau >= 1 only between check points $between"
 [ $crashes -eq 0 ] && [ $bad -eq 0 ]

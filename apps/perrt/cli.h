@@ -61,6 +61,7 @@ void requireCreatableDirectory(const std::string& what, const std::string& dir);
 int runSurf(const std::vector<std::string>& args);
 int runScene(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
+int runReachable(const std::vector<std::string>& args);
 int runEstimate(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runBenchmark(const std::vector<std::string>& args);

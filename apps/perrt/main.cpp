@@ -19,6 +19,7 @@ const std::vector<perrt::Command>& commands() {
       {"benchmark", "planners x scenes through ompl::tools::Benchmark; Planner Arena logs, Table 1 summary", perrt::runBenchmark},
       {"planners", "list the planner plugins found and the planners each provides", perrt::runPlanners},
       {"eval", "metrics of a path against a scene's ground truth (JSON)", perrt::runEval},
+      {"reachable", "whether a scene's ground truth holds a path from its start to its goal (JSON)", perrt::runReachable},
   };
   return table;
 }

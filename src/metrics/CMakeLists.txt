@@ -1,3 +1,4 @@
 target_sources(pe_rrtstar_core PRIVATE
   metrics.cpp
+  reachability.cpp
   path_csv.cpp)

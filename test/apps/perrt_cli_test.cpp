@@ -81,5 +81,34 @@ TEST(PerrtCli, BadMapOrRadiusExitsWithOneAndNamesTheProblem) {
   EXPECT_NE(r.err.find("'radius'"), std::string::npos) << r.err;
 }
 
+// perrt reachable on a generated flat_grass scene (level, dense grass 0.10-0.20 m, nothing
+// rigid): open by the scene's own limits, closed when no vegetation over 5 cm may be crossed;
+// bad input exits 1 (or 2 for the command line) and names the problem.
+TEST(PerrtCli, ReachableJudgesTheScenesTruth) {
+  test::TempDir dir;
+  const auto g = perrt("scene --preset flat_grass --seed 3 --size 8 8 --resolution 0.05 --out '" + dir.path("s") + "'");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  auto r = perrt("reachable --scene '" + dir.path("s") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["reachable"].get<bool>());
+  EXPECT_LT(j["bottleneck_slope_deg"].get<double>(), 1.0);
+  EXPECT_NEAR(j["limits"]["max_vegetation"].get<double>(), 0.3, 1e-12);  // the scene's h_crit
+  EXPECT_NEAR(j["limits"]["clearance"].get<double>(), 0.2, 1e-12);       // half the robot's width
+  r = perrt("reachable --scene '" + dir.path("s/scene.cfg") + "' --max-vegetation 0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["reachable"].get<bool>());
+  EXPECT_TRUE(j["bottleneck_slope_deg"].is_null());
+  r = perrt("reachable --scene '" + dir.path("s") + "' --cell -1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cell must be finite and > 0, got -1"), std::string::npos) << r.err;
+  r = perrt("reachable --scene '" + dir.path("none") + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir.path("none")), std::string::npos) << r.err;
+  EXPECT_EQ(perrt("reachable --scene '" + dir.path("s") + "' --max-slope-deg steep").exit_code, 2);
+  EXPECT_EQ(perrt("reachable").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace pe_rrtstar
