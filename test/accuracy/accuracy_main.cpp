@@ -1,5 +1,6 @@
 // Support-plane accuracy on generated scenes: the table of docs/accuracy.md.
-//   accuracy_study [--seeds N] [--first-seed S] [--presets hillside,garden,park] [--set NAME=VALUE]...
+//   accuracy_study [--seeds N] [--first-seed S] [--presets hillside,garden,park] [--size M] [--resolution M]
+//                  [--set NAME=VALUE]...   (--size: square scenes of M metres; default each preset's own)
 
 #include "accuracy_study.h"
 #include "study_options.h"
@@ -16,8 +17,8 @@ using namespace pe_rrtstar;
 namespace {
 
 void row(const char* preset, const char* what, const study::ModeErrors& m) {
-  std::printf("| %s | %s | %zu | %.1f | %.2f | %.2f | %zu |\n", preset, what, m.points, 100.0 * m.rmse_z, degrees(m.rmse_roll),
-              degrees(m.rmse_pitch), m.no_surface);
+  std::printf("| %s | %s | %zu | %.1f | %.2f | %.2f | %zu | %zu |\n", preset, what, m.points, 100.0 * m.rmse_z,
+              degrees(m.rmse_roll), degrees(m.rmse_pitch), m.tilted, m.no_surface);
 }
 
 std::string vegetationRow(const std::string& preset, const char* kind, const study::VegetationErrors& v) {
@@ -33,17 +34,23 @@ int main(int argc, char** argv) {
   int seeds = 5, first_seed = 1;
   std::vector<std::string> presets = {"hillside", "garden", "park"};
   EstimatorParameters base;
-  const char* usage = "usage: accuracy_study [--seeds N] [--first-seed S] [--presets a,b,c] [--set NAME=VALUE]...\n";
+  SceneOptions scene;
+  const char* usage =
+      "usage: accuracy_study [--seeds N] [--first-seed S] [--presets a,b,c] [--size M] [--resolution M] "
+      "[--set NAME=VALUE]...\n";
   try {
     for (int i = 1; i < argc; i += 2) {
       const std::string option = argv[i];
-      if (option != "--seeds" && option != "--first-seed" && option != "--presets" && option != "--set")
+      if (option != "--seeds" && option != "--first-seed" && option != "--presets" && option != "--set" &&
+          option != "--size" && option != "--resolution")
         throw std::invalid_argument("unknown option '" + option + "'");
       if (i + 1 >= argc) throw std::invalid_argument(option + " has no value");
       const std::string value = argv[i + 1];
       if (option == "--seeds") seeds = study::parseInt("--seeds", value, 1);
       else if (option == "--first-seed") first_seed = study::parseInt("--first-seed", value, 0);
       else if (option == "--presets") presets = study::splitList(value);
+      else if (option == "--size") scene.size_x = scene.size_y = study::parsePositive("--size", value);
+      else if (option == "--resolution") scene.resolution = study::parsePositive("--resolution", value);
       else if (value.find('=') != std::string::npos) base.set(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
       else throw std::invalid_argument("--set '" + value + "' is not NAME=VALUE");
     }
@@ -53,22 +60,23 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "accuracy_study: %s\n%s", e.what(), usage);
     return 2;
   }
-  std::printf("| preset | estimate | points | z RMSE (cm) | roll RMSE (°) | pitch RMSE (°) | no surface |\n"
-              "| --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| preset | estimate | points | z RMSE (cm) | roll RMSE (°) | pitch RMSE (°) | normal > 10° off | no surface |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   std::vector<std::string> obstacle_rows, vegetation_rows;
   for (const auto& preset : presets) {
-    std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
+    std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far, pe_bush_rim;
     std::vector<study::VegetationErrors> grass_height, bush_height;
     std::size_t trunk_q = 0, trunk_f = 0, grass_q = 0, grass_f = 0;
     double seconds = 0.0;
     for (int s = first_seed; s < first_seed + seeds; ++s) {
-      const auto a = study::runScene(preset, static_cast<std::uint64_t>(s), base);
+      const auto a = study::runScene(preset, static_cast<std::uint64_t>(s), base, scene);
       pe_far.push_back(a.pe_far);
       pf_far.push_back(a.pf_far);
       pro_far.push_back(a.pro_far);
       pe_near.push_back(a.pe_near);
       pro_near.push_back(a.pro_near);
       pe_lattice_far.push_back(a.pe_lattice_far);
+      pe_bush_rim.push_back(a.pe_bush_rim);
       grass_height.push_back(a.grass_height);
       bush_height.push_back(a.bush_height);
       trunk_q += a.trunk_queries;
@@ -84,6 +92,7 @@ int main(int argc, char** argv) {
     row(preset.c_str(), "pe, ≤ 2 m", study::pool(pe_near));
     row(preset.c_str(), "pro, ≤ 2 m", study::pool(pro_near));
     row(preset.c_str(), "pe on the lattice, ≤ 10 m", study::pool(pe_lattice_far));
+    row(preset.c_str(), "pe at bush rims, ≤ 10 m", study::pool(pe_bush_rim));
     char buf[256];
     std::snprintf(buf, sizeof buf, "| %s | %zu / %zu (%.1f%%) | %zu / %zu | %.1f µs |", preset.c_str(), trunk_f, trunk_q,
                   trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,

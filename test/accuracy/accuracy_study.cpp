@@ -14,7 +14,7 @@ namespace pe_rrtstar::study {
 namespace {
 
 struct Accumulator {
-  std::size_t n = 0, none = 0;
+  std::size_t n = 0, none = 0, tilted = 0;
   double z2 = 0.0, r2 = 0.0, p2 = 0.0;
 
   void add(const TerrainEstimate& e, const SceneTerrain& truth) {
@@ -27,12 +27,14 @@ struct Accumulator {
     z2 += dz * dz;
     r2 += (e.support.roll - t.roll) * (e.support.roll - t.roll);
     p2 += (e.support.pitch - t.pitch) * (e.support.pitch - t.pitch);
+    const double cos_error = normalFromRollPitch({e.support.roll, e.support.pitch}).dot(truth.groundNormal(e.x, e.y));
+    tilted += cos_error < std::cos(radians(10.0));
     ++n;
   }
 
   ModeErrors result() const {
     const double k = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
-    return {n, none, std::sqrt(z2 * k), std::sqrt(r2 * k), std::sqrt(p2 * k)};
+    return {n, none, std::sqrt(z2 * k), std::sqrt(r2 * k), std::sqrt(p2 * k), tilted};
   }
 };
 
@@ -63,6 +65,13 @@ double distanceToDrive(const Scene& scene, const Eigen::Vector2d& p) {
   return best;
 }
 
+// A bush's rim passes within r of p.
+bool nearBushRim(const SceneTerrain& t, const Eigen::Vector2d& p, double r) {
+  for (const auto& b : t.bushes())
+    if (std::abs((p - Eigen::Vector2d(b.x, b.y)).norm() - b.radius) < r) return true;
+  return false;
+}
+
 // Nothing rigid or bushy reaches into the disc of radius r around p.
 bool clearDisc(const SceneTerrain& t, const Eigen::Vector2d& p, double r) {
   for (const auto& o : t.obstacles())
@@ -83,8 +92,9 @@ EstimatorParameters forMode(EstimatorParameters p, EstimatorMode mode, const Sce
 
 }  // namespace
 
-SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base) {
-  const Scene scene = generateScene(presetSpec(preset), seed);
+SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base,
+                       const SceneOptions& scene_options) {
+  const Scene scene = generateScene(presetSpec(preset), seed, scene_options);
   const SceneTerrain& truth = scene.terrain;
   auto map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(scene.points));
   const SPlaneEstimator pe(map, scene.trajectory, forMode(base, EstimatorMode::kPe, scene));
@@ -99,7 +109,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   SceneAccuracy out;
   out.preset = preset;
   out.seed = seed;
-  Accumulator pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far;
+  Accumulator pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far, pe_bush_rim;
   VegetationAccumulator grass_height, bush_height;
   double seconds = 0.0;
   SplitMix64 rng(mixSeed(seed, 0xACC));
@@ -119,6 +129,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
     pe_far.add(e, truth);
     if (vegetation.kind == VegetationKind::kGrass) grass_height.add(e, vegetation);
     if (vegetation.kind == VegetationKind::kBush) bush_height.add(e, vegetation);
+    if (nearBushRim(truth, p, pe.parameters().surf.tiltRadius())) pe_bush_rim.add(e, truth);
     pf_far.add(pf.estimate(p.x(), p.y()), truth);
     pro_far.add(pro.estimate(p.x(), p.y()), truth);
     pe_lattice_far.add(pe_lattice.estimate(p.x(), p.y()), truth);
@@ -146,6 +157,7 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
   out.pe_near = pe_near.result();
   out.pe_lattice_far = pe_lattice_far.result();
   out.grass_height = grass_height.result();
+  out.pe_bush_rim = pe_bush_rim.result();
   out.bush_height = bush_height.result();
   out.pro_near = pro_near.result();
   out.estimate_seconds = seconds;
@@ -183,6 +195,7 @@ ModeErrors pool(const std::vector<ModeErrors>& parts) {
     p2 += m.rmse_pitch * m.rmse_pitch * n;
     out.points += m.points;
     out.no_surface += m.no_surface;
+    out.tilted += m.tilted;
   }
   const double k = out.points > 0 ? 1.0 / static_cast<double>(out.points) : 0.0;
   out.rmse_z = std::sqrt(z2 * k);

@@ -3,6 +3,7 @@
 // on generated scenes, against the generator's analytic truth.
 
 #include "pe_rrtstar/estimation/estimator_parameters.h"
+#include "pe_rrtstar/scene/scene.h"
 
 #include <cstdint>
 #include <string>
@@ -17,6 +18,7 @@ struct ModeErrors {
   double rmse_z = 0.0;        ///< m.
   double rmse_roll = 0.0;     ///< rad.
   double rmse_pitch = 0.0;    ///< rad.
+  std::size_t tilted = 0;     ///< Queries whose support normal lies more than 10° from the true one.
 };
 
 /// Errors of the vegetation height h = z_Surf − z_S (TerrainEstimate::vegetation_height)
@@ -41,6 +43,9 @@ struct SceneAccuracy {
   /// points: what a tree vertex sees with terrain_on_lattice.
   ModeErrors pe_lattice_far;
   VegetationErrors grass_height, bush_height;  ///< pe's h at pe_far's points, by kind.
+  /// pe at pe_far's points within the tilt disc's radius (SurfPlaneOptions::tiltRadius) of
+  /// a bush's rim, where the disc holds both the dome's flank and the ground beside it.
+  ModeErrors pe_bush_rim;
   std::size_t trunk_queries = 0;          ///< Inside a trunk or within plane_radius of it.
   std::size_t trunk_flagged = 0;          ///< ... flagged as obstacle or without surface.
   std::size_t grass_queries = 0;          ///< Grass ≤ 0.25 m, no obstacle or bush in the disc.
@@ -48,9 +53,11 @@ struct SceneAccuracy {
   double estimate_seconds = 0.0;          ///< Wall time of the pe estimates (cold cache).
 };
 
-/// Generates the scene, builds the three estimators with `base` parameters (mode and
-/// base_height set per mode and scene) and evaluates them at seeded query points.
-SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base);
+/// Generates the scene (with `scene`'s size and resolution), builds the three estimators with
+/// `base` parameters (mode and base_height set per mode and scene) and evaluates them at
+/// seeded query points.
+SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const EstimatorParameters& base,
+                       const SceneOptions& scene = {});
 
 /// RMS error (rad) of the pe estimates' roll and pitch, pooled, at `queries` seeded points
 /// within `band` m of the scene's lower x edge, where its map ends: one figure for each of
