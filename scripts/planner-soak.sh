@@ -4,7 +4,8 @@
 # reported as exact:
 #  - its first waypoint is not the start, or its last is farther than the goal threshold;
 #  - it fails the space's PathGeometric::check() with the obstacles the planner found
-#    (report.json's path_valid);
+#    (report.json's path_valid; a start that an obstacle found later puts inside its
+#    inflation disc is judged as the planner judges it, ompl_layer::solutionPassesChecks);
 #  - a location the planner's own motion validation judged is an obstacle or has tau >= 1
 #    when re-estimated independently with `perrt estimate`: as TerrainMotionValidator
 #    does, a segment's end where it is and the node of every cell of the lattice of side
@@ -45,8 +46,18 @@ first_scene="${SOAK_FIRST_SCENE:-1}"
 [[ "$scenes" =~ ^[1-9][0-9]*$ ]] || { echo "SOAK_SCENES must be a whole number >= 1 (got '$scenes')" >&2; exit 2; }
 [[ "$first_scene" =~ ^[0-9]+$ ]] || { echo "SOAK_FIRST_SCENE must be a whole number >= 0 (got '$first_scene')" >&2; exit 2; }
 read -r -a scene_args <<<"${SOAK_SCENE_ARGS---size 16 16 --resolution 0.05}"
-extra=()
-for kv in ${SOAK_SET:-}; do extra+=(--set "$kv"); done
+extra=() estimator_sets=()
+# Estimator overrides reach the re-estimates too (perrt estimate), and a plane_radius the
+# lattice the check points are walked on; without them the re-check would judge another estimator.
+for kv in ${SOAK_SET:-}; do
+  extra+=(--set "$kv")
+  case "$kv" in
+    estimator.*) estimator_sets+=(--set "$kv") ;;
+  esac
+  case "$kv" in
+    estimator.plane_radius=*) export SOAK_PLANE_RADIUS="${kv#estimator.plane_radius=}" ;;
+  esac
+done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 presets=(hillside garden park flat_grass)
@@ -92,7 +103,7 @@ for ((i = 0; i < runs; ++i)); do
     echo "NO PATH: $p seed $seed: $(tail -1 "$work/log") [$truth_answer]"; failed=$((failed + 1)); continue
   fi
   verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
-import configparser, json, math, sys
+import configparser, json, math, os, sys
 r = json.load(open(sys.argv[1]))
 if not r["exact"]:
     g = r.get("goal_region") or {}
@@ -104,6 +115,7 @@ c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
 start = (float(pr["start.x"]), float(pr["start.y"])); goal = (float(pr["goal.x"]), float(pr["goal.y"]))
 thr = float(pr.get("threshold", "0.3"))
 step = float(c["estimator"].get("plane_radius", "0.15")) if c.has_section("estimator") else 0.15
+step = float(os.environ.get("SOAK_PLANE_RADIUS") or step)  # a SOAK_SET override
 pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
@@ -154,7 +166,7 @@ PY
   problem=""
   for q in check dense; do
     "$perrt" estimate --config "$work/$p/scene.cfg" --map "$work/$p/map.pcd" --trajectory "$work/$p/trajectory.tum" \
-      --queries "$out/q_$q.csv" --out "$out/e_$q.csv" >/dev/null 2>&1 || problem="perrt estimate failed"
+      --queries "$out/q_$q.csv" --out "$out/e_$q.csv" "${estimator_sets[@]}" >/dev/null 2>&1 || problem="perrt estimate failed"
   done
   "$perrt" eval --scene "$work/$p" --path "$out/path.csv" --robot-radius "$robot_radius" >"$out/eval.json" 2>/dev/null ||
     problem="perrt eval failed"

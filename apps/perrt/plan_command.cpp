@@ -8,6 +8,7 @@
 #include "pe_rrtstar/common/text_io.h"
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/planar_state_space.h"
+#include "pe_rrtstar/ompl/terrain_problem.h"
 #include "pe_rrtstar/report/path_ply.h"
 #include "pe_rrtstar/report/plan_picture.h"
 #include "pe_rrtstar/scene/scene.h"
@@ -104,10 +105,12 @@ std::vector<Eigen::Vector2d> solutionWaypoints(const PlanningProblem& p) {
 }
 
 /// The solution passes the space's own PathGeometric::check(), with every obstacle the
-/// planner found (false when there is no solution).
+/// planner found, as the planner judged it (ompl_layer::solutionPassesChecks: a start that an
+/// obstacle found later puts inside its inflation disc does not fail the path); false when
+/// there is no solution.
 bool solutionPassesCheck(const PlanningProblem& p) {
-  const auto path = p.pdef->getSolutionPath();
-  return path && path->check();
+  const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(p.pdef->getSolutionPath());
+  return path && pe_rrtstar::ompl_layer::solutionPassesChecks(*path, *p.obstacles);
 }
 
 // The goal region's part of the message for a run without an exact path.

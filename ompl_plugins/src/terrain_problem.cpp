@@ -247,6 +247,16 @@ GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
   return check;
 }
 
+bool solutionPassesChecks(const ompl::geometric::PathGeometric& path, const ObstacleSet& obstacles) {
+  if (path.check()) return true;
+  if (path.getStateCount() < 2) return false;
+  const Eigen::Vector2d first = positionOf(path.getState(0));
+  if (!obstacles.inInflation(first.x(), first.y())) return false;
+  ompl::geometric::PathGeometric rest(path.getSpaceInformation());
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) rest.append(path.getState(i));
+  return rest.check();
+}
+
 RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& parameters) {
   RobotBodyOptions body;
   body.length = robot.length;

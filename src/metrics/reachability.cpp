@@ -41,7 +41,9 @@ class CellGrid {
   Eigen::Vector2d centre(int ix, int iy) const { return lower_ + cell_ * Eigen::Vector2d(ix + 0.5, iy + 0.5); }
   int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - lower_.x()) / cell_)), 0, nx_ - 1); }
   int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lower_.y()) / cell_)), 0, ny_ - 1); }
-  std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + ix; }
+  std::size_t index(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
+  }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
 

@@ -14,7 +14,9 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -189,6 +191,39 @@ TEST(TerrainProblem, AStartThatFailsTheChecksEscapesToTheNearestPointThatPasses)
 
 // The goal region after a run: its centre and rings 5 cm apart out to the threshold, each
 // point tried as a start is, the obstacles found so far among the checks.
+// A start that an obstacle found later puts inside its inflation disc fails check() but not
+// the path as the planner judged it (PurnBranch keeps a start and its edges out of the
+// disc); an obstacle anywhere else on the path fails both.
+TEST(TerrainProblem, ASolutionStartingInsideALaterDiscPassesAsThePlannerJudgedIt) {
+  const auto p = makeTerrainProblem(inputsOn(test::wallTerrain()));  // open, level ground for x < 4.7
+  const auto pathThrough = [&](const std::vector<Eigen::Vector2d>& points) {
+    ompl::geometric::PathGeometric path(p.si);
+    ompl::base::ScopedState<> state(p.si->getStateSpace());
+    for (const Eigen::Vector2d& q : points) {
+      state[0] = q.x();
+      state[1] = q.y();
+      path.append(state.get());
+    }
+    return path;
+  };
+  const auto path = pathThrough({{1.0, 1.0}, {1.5, 1.0}, {2.0, 1.2}});
+  ASSERT_TRUE(path.check());
+  EXPECT_TRUE(ompl_layer::solutionPassesChecks(path, *p.obstacles));
+
+  p.obstacles->add(0.9, 1.0);  // 0.1 m from the start, 0.6 m from the next state (r = 0.25 m)
+  EXPECT_FALSE(path.check());
+  EXPECT_TRUE(ompl_layer::solutionPassesChecks(path, *p.obstacles));
+  EXPECT_FALSE(ompl_layer::solutionPassesChecks(pathThrough({{1.0, 1.0}}), *p.obstacles)) << "nothing leaves the disc";
+  EXPECT_FALSE(ompl_layer::solutionPassesChecks(pathThrough({{1.0, 1.0}, {1.1, 1.0}, {2.0, 1.2}}), *p.obstacles))
+      << "the second state is in the disc too";
+
+  p.obstacles->add(1.9, 1.2);  // beside the last state
+  EXPECT_FALSE(ompl_layer::solutionPassesChecks(path, *p.obstacles));
+  p.obstacles->clear();
+  p.obstacles->add(1.5, 1.1);  // on the way, with the start clear
+  EXPECT_FALSE(ompl_layer::solutionPassesChecks(path, *p.obstacles));
+}
+
 TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
   auto in = inputsOn(test::wallTerrain());
   // Rings at 0.05 ... 0.3 m with ceil(2 pi r / 0.05 m) points each (7, 13, 19, 26, 32, 38),

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cstddef>
 #include <memory>
@@ -117,6 +118,15 @@ struct GoalRegionCheck {
 /// cold estimate and a body check a point.
 /// \throws std::invalid_argument for a definition not of that kind.
 GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef);
+
+/// Whether `path` passes the checks as its planner judged it: PathGeometric::check(),
+/// except for a first state inside the inflation disc of one of `obstacles` (a start, near
+/// which an obstacle was found after the tree grew from it: PurnBranch never removes a
+/// start, and keeps a start's edge whose end lies outside the disc,
+/// PERRTstar::motionsThroughInflation); such a path passes when the rest of it, from its
+/// second state on, passes check(). The first motion, which leaves the disc, is the planner's
+/// own (checked when it was added).
+bool solutionPassesChecks(const ompl::geometric::PathGeometric& path, const ObstacleSet& obstacles);
 
 /// The body options of a [robot] section: its box and padding, with the estimator's h_crit
 /// as the rigid-point height (the two must agree: vegetation lower than h_crit is neither
