@@ -52,10 +52,9 @@ extra=() estimator_sets=()
 for kv in ${SOAK_SET:-}; do
   extra+=(--set "$kv")
   case "$kv" in
-    estimator.*) estimator_sets+=(--set "$kv") ;;
-  esac
-  case "$kv" in
-    estimator.plane_radius=*) export SOAK_PLANE_RADIUS="${kv#estimator.plane_radius=}" ;;
+    estimator.*)
+      estimator_sets+=(--set "$kv")
+      [[ "$kv" == estimator.plane_radius=* ]] && export SOAK_PLANE_RADIUS="${kv#estimator.plane_radius=}" ;;
   esac
 done
 work="$(mktemp -d)"

@@ -1,5 +1,7 @@
 #include "pe_rrtstar/metrics/metrics.h"
 
+#include "truth_area.h"
+
 #include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/geometry.h"
@@ -14,20 +16,8 @@ namespace {
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
-std::string pointText(double x, double y) {
-  return "(" + formatShortest(x) + ", " + formatShortest(y) + ")";
-}
-
 void requireInside(const GroundTruth& truth, double x, double y, const std::string& what, std::size_t index) {
-  if (!std::isfinite(x) || !std::isfinite(y))
-    throw InputError(what + " " + std::to_string(index) + " has a non-finite coordinate");
-  if (!truth.contains(x, y)) {
-    const Eigen::Vector2d lo = truth.lower(), hi = truth.upper();
-    throw InputError(what + " " + std::to_string(index) + " at " + pointText(x, y) +
-                     " lies outside the ground truth's area [" + formatShortest(lo.x()) + ", " +
-                     formatShortest(hi.x()) + "] x [" + formatShortest(lo.y()) + ", " +
-                     formatShortest(hi.y()) + "]");
-  }
+  metrics_detail::requireInsideTruth(truth, x, y, what + " " + std::to_string(index));
 }
 
 /// Accumulates the sampled metrics of a path piece by piece.

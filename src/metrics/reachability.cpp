@@ -1,5 +1,7 @@
 #include "pe_rrtstar/metrics/reachability.h"
 
+#include "truth_area.h"
+
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/text_io.h"
 
@@ -17,12 +19,6 @@ namespace {
 void requirePositive(const char* name, double v) {
   if (!(v > 0.0) || !std::isfinite(v))
     throw InputError(std::string("reachability: ") + name + " must be finite and > 0, got " + formatShortest(v));
-}
-
-void requireInside(const GroundTruth& truth, const Eigen::Vector2d& p, const char* what) {
-  if (!p.allFinite() || !truth.contains(p.x(), p.y()))
-    throw InputError(std::string("reachability: the ") + what + " (" + formatShortest(p.x()) + ", " +
-                     formatShortest(p.y()) + ") lies outside the ground truth's area");
 }
 
 // Cell centres at lower + (i + 0.5)·cell, i in [0, n), covering the truth's rectangle.
@@ -101,8 +97,8 @@ std::vector<double> bottlenecks(const CellGrid& grid, const std::vector<double>&
 
 Reachability trueReachability(const GroundTruth& truth, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                               double goal_radius, const ReachabilityOptions& options) {
-  requireInside(truth, start, "start");
-  requireInside(truth, goal, "goal");
+  metrics_detail::requireInsideTruth(truth, start.x(), start.y(), "reachability: the start");
+  metrics_detail::requireInsideTruth(truth, goal.x(), goal.y(), "reachability: the goal");
   if (!(goal_radius >= 0.0) || !std::isfinite(goal_radius))
     throw InputError("reachability: the goal radius must be finite and >= 0, got " + formatShortest(goal_radius));
   if (!(options.clearance >= 0.0) || !std::isfinite(options.clearance))

@@ -106,8 +106,9 @@ TEST(Reachability, BadInputNamesTheProblem) {
     return std::string("no error");
   };
   const ReachabilityOptions o;
-  EXPECT_NE(message({-9, 0}, kGoal, 0.3, o).find("start (-9, 0)"), std::string::npos);
-  EXPECT_NE(message(kStart, {0, std::nan("")}, 0.3, o).find("goal"), std::string::npos);
+  EXPECT_NE(message({-9, 0}, kGoal, 0.3, o).find("the start at (-9, 0) lies outside the ground truth's area [-5, 5]"),
+            std::string::npos);
+  EXPECT_NE(message(kStart, {0, std::nan("")}, 0.3, o).find("the goal has a non-finite coordinate"), std::string::npos);
   EXPECT_NE(message(kStart, kGoal, -1.0, o).find("goal radius"), std::string::npos);
   ReachabilityOptions bad = o;
   bad.cell = 0.0;
