@@ -3,6 +3,7 @@
 //   bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S]
 //                 [--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N]
 //                 [--params NAME=VALUE[,NAME=VALUE...]]   (PE-RRT*'s planner parameters, by name)
+//                 [--set NAME=VALUE[,NAME=VALUE...]]   (estimator parameters by name, over the scene's)
 //                 [--trace 0|1]   (part 1 prints every change of the best cost: ms, cost)
 //                 [--padding M]   (the robot body's safety margin, [robot] padding)
 //                 [--warm-up S]   (part 1: an untimed solve of S s on the same estimator,
@@ -82,6 +83,7 @@ struct Options {
   std::uint64_t planner_seed = 1;
   unsigned iterations = 0;  ///< > 0: part 1 stops after this many iterations and prints CPU time
   std::vector<pe_rrtstar::IniEntry> pe_params;  ///< set on every PE-RRT* by name
+  std::vector<std::pair<std::string, std::string>> estimator_set;  ///< estimator parameters by name (--set)
   bool trace = false;  ///< part 1 also prints every best-cost change (time, cost)
   double padding = pe_rrtstar::RobotConfig{}.padding;  ///< the body's safety margin (m)
   double warm_up = 0.0;  ///< > 0: part 1 solves this long untimed first, on the same estimator (s)
@@ -91,18 +93,24 @@ struct Options {
   double step_height = pe_rrtstar::RobotConfig{}.step_height;  ///< single-layer returns rigid above it (m)
 };
 
-// "a=1,b=2" -> planner entries a = 1 and b = 2; exits with a message on an entry without '='.
-std::vector<pe_rrtstar::IniEntry> parseParams(const std::string& text) {
-  std::vector<pe_rrtstar::IniEntry> out;
+// "a=1,b=2" -> (a, 1) and (b, 2); exits with a message naming `option` on an entry without '='.
+std::vector<std::pair<std::string, std::string>> parseAssignments(const std::string& text, const char* option) {
+  std::vector<std::pair<std::string, std::string>> out;
   std::istringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
-      std::cerr << "bench_planner: --params entry '" << item << "' is not NAME=VALUE\n";
+      std::cerr << "bench_planner: " << option << " entry '" << item << "' is not NAME=VALUE\n";
       std::exit(2);
     }
-    out.push_back({"planner", item.substr(0, eq), item.substr(eq + 1), "--params"});
+    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
   }
+  return out;
+}
+
+std::vector<pe_rrtstar::IniEntry> parseParams(const std::string& text) {
+  std::vector<pe_rrtstar::IniEntry> out;
+  for (const auto& [name, value] : parseAssignments(text, "--params")) out.push_back({"planner", name, value, "--params"});
   return out;
 }
 
@@ -113,7 +121,7 @@ Options parseOptions(int argc, char** argv) {
   if (argc % 2 == 0) {
     std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
                  "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N] "
-                 "[--params NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S] [--terrain-lattice 0|1] "
+                 "[--params NAME=VALUE[,...]] [--set NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S] [--terrain-lattice 0|1] "
                  "[--rise-across 0|1] [--flank-reach M] [--step-height M]\n";
     std::exit(2);
   }
@@ -129,6 +137,7 @@ Options parseOptions(int argc, char** argv) {
     else if (key == "--size") o.size = std::stod(value);
     else if (key == "--compare") o.compare = value != "0";
     else if (key == "--params") o.pe_params = parseParams(value);
+    else if (key == "--set") o.estimator_set = parseAssignments(value, "--set");
     else if (key == "--trace") o.trace = value != "0";
     else if (key == "--padding") o.padding = std::stod(value);
     else if (key == "--warm-up") o.warm_up = std::stod(value);
@@ -162,6 +171,8 @@ SceneInputs loadScene(const Options& o) {
   SceneInputs in{pe_rrtstar::generateScene(pe_rrtstar::presetSpec(o.preset), o.scene_seed, so), nullptr, {}};
   in.map = std::make_shared<const pe_rrtstar::PointCloudMap>(pe_rrtstar::PointCloudMap::fromPoints(in.scene.points));
   in.params = pe_rrtstar::sceneEstimatorParameters(in.scene);  // what the scene's scene.cfg sets
+  for (const auto& [name, value] : o.estimator_set) in.params.set(name, value);
+  in.params.validate();
   return in;
 }
 
