@@ -1,5 +1,6 @@
 #include "pe_rrtstar/estimation/estimator_parameters.h"
 
+#include "pe_rrtstar/common/angles.h"
 #include "pe_rrtstar/common/error.h"
 
 #include <cerrno>
@@ -114,6 +115,10 @@ const std::vector<Entry>& table() {
       count("support_floor_rank", "pe: the S-Plane is lowered to the N-th lowest return of its disc when that lies more than support_floor_margin below it (0: off)",
             [](auto& p) -> auto& { return p.support_floor_rank; }),
       real("support_floor_margin", "pe: how far below the S-Plane the support_floor_rank-th lowest return must lie to lower it, m", [](auto& p) -> auto& { return p.support_floor_margin; }),
+      toggle("ring_tilt", "pe: 1: a steep EP-Plane over a curved top takes its tilt from the support heights on a ring of the tilt disc's radius (bush rims); 0: off",
+             [](auto& p) -> auto& { return p.ring_tilt; }),
+      real("ring_tilt_slope", "pe: ring_tilt applies where the EP-Plane is at least this steep, rad", [](auto& p) -> auto& { return p.ring_tilt_slope; }),
+      real("ring_tilt_roughness", "pe: ring_tilt applies where the Surf-Plane's RMS height residual is at least this, m", [](auto& p) -> auto& { return p.ring_tilt_roughness; }),
       {"seed", "seed of the RANSAC and of the GP restarts",
        [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
        [](const P& p) { return std::to_string(p.surf.seed); }},
@@ -175,6 +180,10 @@ void EstimatorParameters::validate() const {
           "must be finite and > 0 m");
   require(support_floor_margin >= 0.0 && std::isfinite(support_floor_margin), "support_floor_margin",
           support_floor_margin, "must be finite and >= 0 m");
+  require(ring_tilt_slope >= 0.0 && ring_tilt_slope <= kPi / 2.0, "ring_tilt_slope", ring_tilt_slope,
+          "must lie in [0, pi/2] rad");
+  require(ring_tilt_roughness >= 0.0 && std::isfinite(ring_tilt_roughness), "ring_tilt_roughness",
+          ring_tilt_roughness, "must be finite and >= 0 m");
   require(support_floor_rank <= kMaxSupportFloorRank, "support_floor_rank", static_cast<double>(support_floor_rank),
           ("must be at most " + std::to_string(kMaxSupportFloorRank) + " (0: off)").c_str());
 }

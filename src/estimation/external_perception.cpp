@@ -138,6 +138,14 @@ std::pair<double, double> VegetationDepth::predict(double x, double y, double fe
   return {mean(0) + trend_.mean(feature), variance(0) + trend_.variance(feature)};
 }
 
+double VegetationDepth::supportHeight(const SurfPlane& surf) const {
+  const double feature = static_cast<double>(surf.points);
+  if (!fit_) return surf.z();  // as predict(): no contacts, no depth known (its variance is infinite)
+  Eigen::Matrix<double, 1, 1> mean;
+  fit_->model.predictMean(Eigen::Vector2d(surf.center.x(), surf.center.y()), mean);
+  return surf.z() - (mean(0) + trend_.mean(feature));
+}
+
 PlaneEstimate VegetationDepth::epPlane(const SurfPlane& surf) const {
   const auto [h, var_h] = predict(surf.center.x(), surf.center.y(), static_cast<double>(surf.points));
   PlaneEstimate ep{surf.z() - h, surf.roll, surf.pitch, var_h + surf.var_z, surf.var_roll, surf.var_pitch};

@@ -6,6 +6,7 @@
 #include "pe_rrtstar/common/error.h"
 #include "pe_rrtstar/common/lowest.h"
 #include "pe_rrtstar/estimation/fusion.h"
+#include "pe_rrtstar/plane/height_plane.h"
 #include "pe_rrtstar/plane/orientation.h"
 
 #include <algorithm>
@@ -138,6 +139,13 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   if (!e.surf.valid()) return e;  // no map here: nothing to stand on that we know of
   e.has_surface = true;
   e.ep = depth_->epPlane(e.surf);
+  fuseAndEvaluate(e);
+  // An obstacle is refused whatever its tilt: only other estimates have a steep tilt re-read.
+  if (params_.ring_tilt && !e.obstacle && tiltFromRing(e)) fuseAndEvaluate(e);
+  return e;
+}
+
+void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e) const {
   FusionWeights w;
   e.support = fusePlanes(e.ep, e.pro, &w);
   e.w_z = w.z;
@@ -145,7 +153,36 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   e.w_pitch = w.pitch;
   boundAndRigidFraction(e);
   params_.traversability.evaluate(e);
-  return e;
+}
+
+// The EP-Plane's tilt leans on the vegetation's top being parallel to the ground, less
+// the tilt trend. Over a bush's rim it is not: the disc holds the dome's flank beside open
+// ground and the top reads 30-45 deg where the ground has 10. The support heights z − h
+// around (each Surf-Plane's height less the depth model's h at its own K) follow the ground
+// there, so where the EP-Plane is steep and its Surf-Plane no plane (ring_tilt_slope,
+// ring_tilt_roughness) the tilt is read from them instead: six points on the tilt disc's
+// radius and the centre, a plane through them robust to a ring point on a rock or a trunk.
+bool SPlaneEstimator::tiltFromRing(TerrainEstimate& e) const {
+  if (slopeAngle({e.ep.roll, e.ep.pitch}) < params_.ring_tilt_slope) return false;
+  const double roughness = params_.ring_tilt_roughness;
+  if (e.surf.var_z < roughness * roughness) return false;
+  const double rho = params_.surf.tiltRadius();
+  std::vector<Eigen::Vector3d> samples{{0.0, 0.0, e.ep.z}};
+  samples.reserve(1 + kRingPoints);
+  auto workspace = workspaces_->lease();
+  for (int k = 0; k < kRingPoints; ++k) {
+    const double angle = 2.0 * kPi * k / kRingPoints;
+    const double dx = rho * std::cos(angle), dy = rho * std::sin(angle);
+    const SurfPlane s = fitter_->fitHeight(e.x + dx, e.y + dy, *workspace);
+    if (s.valid()) samples.emplace_back(dx, dy, depth_->supportHeight(s));
+  }
+  // Two RANSAC bands: further off than that, a ring point stands on something else.
+  const std::optional<HeightPlane> plane = fitHeightPlane(samples, 2.0 * params_.surf.inlier_threshold);
+  if (!plane) return false;
+  const RollPitch rp = rollPitchFromGradient(plane->gradient);
+  e.ep.roll = rp.roll;
+  e.ep.pitch = rp.pitch;
+  return true;
 }
 
 // The MV-GPR's height variance far from the drive is its Ω_zz, the spread of heights the

@@ -136,6 +136,16 @@ void GpModel::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eig
   variance = s2 * hyp_.omega.diagonal();
 }
 
+void GpModel::predictMean(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> mean) const {
+  if (mean.size() != alpha_.cols()) {
+    std::ostringstream os;
+    os << "GP predictMean: mean must have " << alpha_.cols() << " entries (got " << mean.size() << ")";
+    throw InputError(os.str());
+  }
+  mean.noalias() = alpha_.transpose() * kernelColumn(x);
+  mean += y_mean_.transpose();
+}
+
 GpPrediction GpModel::predict(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   GpPrediction p;
   p.mean.resize(alpha_.cols());

@@ -569,10 +569,10 @@ bool fitCentred(const std::vector<Eigen::Vector3d>& pts, const SurfPlaneOptions&
 
 // The Surf-Plane of `points` around (x, y), its tilt set over `disc_points` (those within
 // `disc` >= options.radius, which include `points`) when that disc is wider, and its ∇K
-// measured over them unless options say not to.
+// measured over them if `measure_gradient`.
 SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& disc_points,
-                   double disc, double x, double y, const SurfPlaneOptions& options, std::uint64_t seed,
-                   SurfPlaneWorkspace::Buffers& buffers) {
+                   double disc, bool measure_gradient, double x, double y, const SurfPlaneOptions& options,
+                   std::uint64_t seed, SurfPlaneWorkspace::Buffers& buffers) {
   SurfPlane result;
   result.points = points.size();
   result.center = {x, y, 0.0};
@@ -628,7 +628,7 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector
   result.var_roll = options.kappa_roll * sum_dn2 / k_minus_1;
   result.var_pitch = options.kappa_pitch * sum_dn2 / k_minus_1;
   result.inliers = countInliers(pts, plane, options.inlier_threshold);
-  if (options.measure_density_gradient)
+  if (measure_gradient)
     result.density_gradient = densityGradientOver(columns, disc, plane.n, z_center, options, buffers);
   return result;
 }
@@ -637,7 +637,8 @@ SurfPlane fitPlane(const std::vector<Eigen::Vector3f>& points, const std::vector
 
 SurfPlane fitSurfPlane(const std::vector<Eigen::Vector3f>& points, double x, double y,
                        const SurfPlaneOptions& options, std::uint64_t seed, SurfPlaneWorkspace& workspace) {
-  return fitPlane(points, points, options.radius, x, y, options, seed, workspace.buffers());
+  return fitPlane(points, points, options.radius, options.measure_density_gradient, x, y, options, seed,
+                  workspace.buffers());
 }
 
 std::string sparseMapProblem(const PointCloudMap& map, const SurfPlaneOptions& options) {
@@ -688,6 +689,15 @@ void appendIf(const Eigen::Vector3f* begin, const Eigen::Vector3f* end, const Ke
 }  // namespace
 
 SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace) const {
+  return fitWithin(x, y, options_.tiltRadius(), options_.measure_density_gradient, workspace);
+}
+
+SurfPlane SurfPlaneFitter::fitHeight(double x, double y, SurfPlaneWorkspace& workspace) const {
+  return fitWithin(x, y, options_.radius, false, workspace);
+}
+
+SurfPlane SurfPlaneFitter::fitWithin(double x, double y, double disc, bool measure_gradient,
+                                     SurfPlaneWorkspace& workspace) const {
   SurfPlaneWorkspace::Buffers& buffers = workspace.buffers();
   std::vector<Eigen::Vector3f>& cylinder = buffers.cylinder;
   cylinder.clear();
@@ -700,7 +710,6 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
              : std::numeric_limits<float>::infinity();
   // The tilt's disc (PointCloudMap::cylinderQuery's points, in the map's frame) without the
   // overhead points, and with a wider disc the plane radius's points of it as the cylinder.
-  const double disc = options_.tiltRadius();
   const bool wider = disc > options_.radius;
   std::vector<Eigen::Vector3f>& around = wider ? buffers.wide : cylinder;
   around.clear();
@@ -717,7 +726,7 @@ SurfPlane SurfPlaneFitter::fit(double x, double y, SurfPlaneWorkspace& workspace
     appendIf(around.data(), around.data() + around.size(), [&](const Eigen::Vector3f& p) { return within(p, r2); },
              cylinder);
   }
-  SurfPlane plane = fitPlane(cylinder, around, disc, x - o.x(), y - o.y(), options_, seed, buffers);
+  SurfPlane plane = fitPlane(cylinder, around, disc, measure_gradient, x - o.x(), y - o.y(), options_, seed, buffers);
   plane.center += o;
   return plane;
 }

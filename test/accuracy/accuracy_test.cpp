@@ -50,10 +50,11 @@ struct Flipped {
   SceneAccuracy defaults, flipped;
 };
 
-Flipped withAndWithout(const char* preset, bool EstimatorParameters::*flag, const EstimatorParameters& base = {}) {
+Flipped withAndWithout(const char* preset, bool EstimatorParameters::*flag, const EstimatorParameters& base = {},
+                       const SceneOptions& scene = {}) {
   EstimatorParameters changed = base;
   changed.*flag = !(changed.*flag);
-  Flipped f{runScene(preset, 1, base), runScene(preset, 1, changed)};
+  Flipped f{runScene(preset, 1, base, scene), runScene(preset, 1, changed, scene)};
   EXPECT_EQ(f.defaults.pe_far.points, f.flipped.pe_far.points);
   return f;
 }
@@ -114,7 +115,7 @@ TEST_P(AccuracyOnPreset, TiltTrendDoesNotReadTheMapEdgeAsATilt) {
 }
 
 // calibrate_angles (off by default) against the truth, on the Surf-Plane as the paper fits
-// it (one-cell band over its own disc, no tilt trend), whose residuals understate its tilt
+// it (one-cell band over its own disc, no tilt trend, no ring), whose residuals understate its tilt
 // error most: the fused angles away from the drive get closer to the true ground's (roll
 // and pitch squared errors summed). With the defaults it no longer does on every seed
 // (docs/accuracy.md).
@@ -123,12 +124,37 @@ TEST_P(AccuracyOnPreset, CalibratedAngleVariancesLowerTheAngleError) {
   paper_surf.surf.refine_sigmas = 0.0;
   paper_surf.surf.tilt_radius_factor = 1.0;
   paper_surf.tilt_trend = false;
+  paper_surf.ring_tilt = false;
   paper_surf.support_floor_rank = 0;  // it measures heights across the fused tilt (above)
   const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::calibrate_angles, paper_surf);
   const auto sq = [](double v) { return v * v; };
   EXPECT_LT(sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch),
             sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch));
   EXPECT_EQ(f.flipped.pe_far.rmse_z, f.defaults.pe_far.rmse_z) << "heights are fused independently of the angles";
+}
+
+// ring_tilt (on by default) against the truth at bush rims, where the Surf-Plane follows the
+// dome's flank. On the soak's 16 m scenes at 5 cm (three map cells a plane radius) that
+// tilt is steep and wrong at a fifth to a third of the rim points; the support heights
+// around read the ground: fewer rim normals more than 10 deg off (seed 1: 44 / 15 / 36
+// against 66 / 18 / 59), a smaller angle error at rims, and none larger within 10 m of the
+// drive (roll and pitch squared errors summed).
+TEST_P(AccuracyOnPreset, RingTiltReadsTheGroundAtBushRims) {
+  SceneOptions coarse;
+  coarse.size_x = coarse.size_y = 16.0;
+  coarse.resolution = 0.05;
+  const Flipped f = withAndWithout(GetParam(), &EstimatorParameters::ring_tilt, {}, coarse);
+  const ModeErrors &on = f.defaults.pe_bush_rim, &off = f.flipped.pe_bush_rim;
+  ASSERT_GT(on.points, 50u);
+  std::cout << "  " << GetParam() << ", 16 m at 5 cm: rim normals > 10 deg off " << on.tilted << " of " << on.points
+            << " (without ring_tilt " << off.tilted << "); rim roll / pitch RMSE " << degrees(on.rmse_roll) << " / "
+            << degrees(on.rmse_pitch) << " deg (without " << degrees(off.rmse_roll) << " / "
+            << degrees(off.rmse_pitch) << ")\n";
+  EXPECT_LT(on.tilted, off.tilted);
+  const auto sq = [](double v) { return v * v; };
+  EXPECT_LT(sq(on.rmse_roll) + sq(on.rmse_pitch), sq(off.rmse_roll) + sq(off.rmse_pitch));
+  EXPECT_LE(sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch),
+            sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch));
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, AccuracyOnPreset, ::testing::Values("hillside", "garden", "park"));

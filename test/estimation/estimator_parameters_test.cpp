@@ -54,6 +54,12 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_DOUBLE_EQ(p.surf.floor_window, 0.0);
   p.set("rigid_height", "inf");  // every column kept
   EXPECT_EQ(p.surf.rigid_height, INFINITY);
+  p.set("ring_tilt", "0");
+  EXPECT_FALSE(p.ring_tilt);
+  p.set("ring_tilt_slope", "0.3");
+  EXPECT_DOUBLE_EQ(p.ring_tilt_slope, 0.3);
+  p.set("ring_tilt_roughness", "0.05");
+  EXPECT_DOUBLE_EQ(p.ring_tilt_roughness, 0.05);
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -74,6 +80,7 @@ TEST(EstimatorParameters, UnknownNamesAndBadValuesAreClearErrors) {
   EXPECT_THROW(p.set("mode", "magic"), InputError);
   EXPECT_THROW(p.set("calibrate_angles", "2"), InputError);
   EXPECT_THROW(p.set("tilt_trend", "yes"), InputError);
+  EXPECT_THROW(p.set("ring_tilt", "2"), InputError);
   EXPECT_THROW(p.get("nope"), InputError);
 }
 
@@ -95,7 +102,12 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
   p.set("refine_sigmas", "-2.5");
   EXPECT_THROW(p.validate(), InputError);
   // Rejected by validate(), with the name in the message.
-  for (const auto& [name, value] : {std::pair<std::string, std::string>{"tilt_radius_factor", "0.5"}, {"rigid_height", "0"}}) {
+  for (const auto& [name, value] : {std::pair<std::string, std::string>{"tilt_radius_factor", "0.5"},
+                                    {"rigid_height", "0"},
+                                    {"ring_tilt_slope", "2"},
+                                    {"ring_tilt_slope", "nan"},
+                                    {"ring_tilt_roughness", "-0.01"},
+                                    {"ring_tilt_roughness", "inf"}}) {
     p = {};
     p.set(name, value);
     try {

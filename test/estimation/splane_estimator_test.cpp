@@ -212,6 +212,34 @@ TEST(SPlaneEstimatorSlope, SteeperThanSCritIsNotTraversable) {
   }
 }
 
+// ring_tilt re-reads a steep tilt only over a rough top, and the support heights of a steep
+// ground are as steep: on a 25 deg plane with 5 cm of scatter (RMS residual above
+// ring_tilt_roughness) the ring runs and finds the slope; on a smooth one it does not run.
+TEST(SPlaneEstimatorSlope, TheRingKeepsASteepSlopeAndLeavesASmoothOne) {
+  const double slope = radians(25.0);
+  EstimatorParameters off = parameters(EstimatorMode::kPe);
+  off.ring_tilt = false;
+  for (const double scatter : {0.05, 0.002}) {
+    const auto map = std::make_shared<const PointCloudMap>(
+        PointCloudMap::fromPoints(test::tiltedPlane(0.0, 0.0, 2.0, 0.02, 0.0, std::tan(slope), 0.0, scatter)));
+    const SPlaneEstimator ring(map, contourDrive(slope), parameters(EstimatorMode::kPe)),
+        plain(map, contourDrive(slope), off);
+    for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.3, 0.2), Eigen::Vector2d(-0.6, 0.9), Eigen::Vector2d(-0.3, -0.5)}) {
+      const TerrainEstimate e = ring.estimate(q.x(), q.y()), u = plain.estimate(q.x(), q.y());
+      SCOPED_TRACE("scatter " + std::to_string(scatter) + " at " + std::to_string(q.x()) + ", " + std::to_string(q.y()));
+      ASSERT_TRUE(e.has_surface && u.has_surface);
+      ASSERT_FALSE(e.obstacle) << "an obstacle's tilt is not re-read";
+      // The EP-Plane's own (the drive knows this plane well, so the fused S-Plane is the Pro-Plane's).
+      EXPECT_NEAR(slopeAngle({e.ep.roll, e.ep.pitch}), slope, radians(2.0));
+      EXPECT_NEAR(e.slope, slope, radians(2.0));
+      if (scatter > ring.parameters().ring_tilt_roughness)
+        EXPECT_NE(e.ep.pitch, u.ep.pitch) << "the ring ran (its plane is not the Surf-Plane's)";
+      else
+        EXPECT_EQ(e.ep.pitch, u.ep.pitch) << "a smooth top keeps its own tilt";
+    }
+  }
+}
+
 TEST_F(SPlaneEstimatorTest, OutsideTheMapHasNoSurface) {
   const SPlaneEstimator pe(map_, drive(0.5, 9.0), parameters(EstimatorMode::kPe));
   EXPECT_FALSE(pe.estimate(50.0, 50.0).has_surface);

@@ -84,6 +84,19 @@ TEST(MvgprModel, BatchPredictionEqualsSinglePredictions) {
   }
 }
 
+TEST(MvgprModel, MeanAlonePredictsTheSameMeanAndRejectsAWrongSize) {
+  const Fixture f;
+  const GpModel model(f.x, f.y, someHyperparameters());
+  const Eigen::MatrixXd queries = gp_test::uniformInputs(5, 4.0, 11);
+  Eigen::VectorXd mean(3);
+  for (Eigen::Index q = 0; q < queries.rows(); ++q) {
+    model.predictMean(queries.row(q).transpose(), mean);
+    EXPECT_EQ((mean - model.predict(queries.row(q).transpose()).mean).cwiseAbs().maxCoeff(), 0.0) << "query " << q;
+  }
+  Eigen::VectorXd wrong(2);
+  EXPECT_THROW(model.predictMean(queries.row(0).transpose(), wrong), InputError);
+}
+
 TEST(MvgprModel, VarianceGrowsAwayFromTheDataToThePriorWithoutNoise) {
   const Fixture f;
   const GpHyperparameters h = someHyperparameters();

@@ -1,1 +1,1 @@
-pe_rrtstar_add_test(test_plane orientation_test.cpp surf_plane_test.cpp)
+pe_rrtstar_add_test(test_plane height_plane_test.cpp orientation_test.cpp surf_plane_test.cpp)

@@ -379,6 +379,30 @@ TEST(SurfPlane, AWiderTiltDiscLowersTheTiltNoiseAndKeepsTheHeight) {
   EXPECT_LT((sum_wide / seeds).norm(), rms_wide / 3.0) << "the wider disc's tilt is biased";
 }
 
+// fitHeight() is fit() without the wider tilt disc and ∇K: the same height and K (the
+// estimator's ring of support heights reads only those), the own disc's tilt, no gradient.
+TEST(SurfPlane, HeightOnlyFitKeepsTheHeightAndCountOfTheFullFit) {
+  const auto pts = layer(0.2, -0.1, [](double x) { return 2.0 + 3.0 * x; }, 0.03, 0.005, 7);
+  const auto map = PointCloudMap::fromPoints(pts);
+  const SurfPlaneFitter fitter(map, SurfPlaneOptions{});
+  SurfPlaneOptions own;
+  own.tilt_radius_factor = 1.0;
+  own.measure_density_gradient = false;
+  const SurfPlaneFitter own_disc(map, own);
+  SurfPlaneWorkspace workspace;
+  const std::vector<std::pair<double, double>> queries{{0.0, 0.0}, {0.05, -0.04}, {-0.06, 0.03}};
+  for (const auto& [x, y] : queries) {
+    const SurfPlane full = fitter.fit(x, y, workspace), height = fitter.fitHeight(x, y, workspace);
+    ASSERT_TRUE(full.valid() && height.valid());
+    EXPECT_NEAR(height.z(), full.z(), 1e-12);
+    EXPECT_EQ(height.points, full.points);
+    EXPECT_EQ(height.density_gradient, Eigen::Vector2d::Zero());
+    EXPECT_NE(full.density_gradient, Eigen::Vector2d::Zero()) << "the layer thickens along x";
+    const SurfPlane reference = own_disc.fit(x, y, workspace);
+    EXPECT_NEAR(height.normal.dot(reference.normal), 1.0, 1e-12) << "the plane radius's own tilt";
+  }
+}
+
 // Inside a trunk the map has no ground, only the canopy 4 m up: measured from the lowest
 // return nearby (outside the trunk) the canopy is overhead, so there is no surface; without
 // the floor (floor_window 0) the fit took the canopy for a surface.

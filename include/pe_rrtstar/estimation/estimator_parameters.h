@@ -62,6 +62,16 @@ struct EstimatorParameters {
   /// bare ground's noise from moving it. 0 turns it off (docs/accuracy.md).
   std::size_t support_floor_rank = 3;  ///< At most kMaxSupportFloorRank.
   double support_floor_margin = 0.03;  ///< m; about twice the S-Plane's height noise.
+  /// pe mode: where the EP-Plane is steeper than ring_tilt_slope and its Surf-Plane's height
+  /// residuals exceed ring_tilt_roughness (RMS: a curved top, not a tilted layer), its tilt
+  /// is re-read from the support heights z − h around it: six Surf-Plane heights on a ring
+  /// of the tilt disc's radius (tilt_radius_factor × plane_radius), each less the depth
+  /// model's h at its own K, and the centre's, through a plane robust to a ring point on
+  /// something else. A bush's rim is the case: the Surf-Plane follows the dome's flank
+  /// (30–45° over ground of 10°), the support heights the ground (docs/accuracy.md).
+  bool ring_tilt = true;
+  double ring_tilt_slope = 0.2617993877991494;  ///< rad (15°, half the default s_crit).
+  double ring_tilt_roughness = 0.04;            ///< m, RMS vertical residual of the Surf-Plane.
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing

@@ -129,6 +129,9 @@ class VegetationDepth {
   /// times |∇K|².
   PlaneEstimate epPlane(const SurfPlane& surf) const;
 
+  /// epPlane(surf).z alone, z_Surf − Ĥ, without the variances (cheaper: the GP's mean only), m.
+  double supportHeight(const SurfPlane& surf) const;
+
   bool trained() const { return fit_.has_value(); }
   const GpFitResult& fit() const { return *fit_; }  ///< Only when trained().
   const Eigen::MatrixXd& inputs() const { return inputs_; }

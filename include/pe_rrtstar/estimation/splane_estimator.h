@@ -60,7 +60,11 @@ class SPlaneEstimator : public TerrainEstimator {
   template <class F>
   void forEachDiscHeight(const TerrainEstimate& e, F&& f) const;
   void boundAndRigidFraction(TerrainEstimate& e) const;
+  bool tiltFromRing(TerrainEstimate& e) const;
+  void fuseAndEvaluate(TerrainEstimate& e) const;
   PlaneEstimate proWithMapPrior(double x, double y) const;
+
+  static constexpr int kRingPoints = 6;  // tiltFromRing's ring
 
   std::shared_ptr<const PointCloudMap> map_;
   EstimatorParameters params_;

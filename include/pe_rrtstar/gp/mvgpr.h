@@ -74,6 +74,10 @@ class GpModel {
   void predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> mean,
                Eigen::Ref<Eigen::VectorXd> variance) const;
 
+  /// The mean alone, as predict(x, mean, variance) writes it: without the variance's
+  /// triangular solve (O(n²)), only the kernel column and α (O(n)).
+  void predictMean(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> mean) const;
+
   /// Predictions at every row of `queries` (m×p).
   GpPredictions predictMany(const Eigen::MatrixXd& queries) const;
 

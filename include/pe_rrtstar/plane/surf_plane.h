@@ -172,10 +172,20 @@ class SurfPlaneFitter {
   /// As fit(x, y), with `workspace`'s buffers (no allocation once warm).
   SurfPlane fit(double x, double y, SurfPlaneWorkspace& workspace) const;
 
+  /// The same plane's height at (x, y) and its count K (SurfPlane::points), for a caller
+  /// that needs no more: fitted over options.radius only, without the wider tilt disc and
+  /// without density_gradient (zero), so its normal and variances are those of the plane
+  /// radius's own fit. The centre height and K equal fit()'s, which tilts the plane through
+  /// that height. About half a fit's work.
+  SurfPlane fitHeight(double x, double y, SurfPlaneWorkspace& workspace) const;
+
   const SurfPlaneOptions& options() const { return options_; }
   const PointCloudMap& map() const { return map_; }
 
  private:
+  // The fit over options.radius with its tilt over `disc` (>= radius) and ∇K if asked.
+  SurfPlane fitWithin(double x, double y, double disc, bool measure_gradient, SurfPlaneWorkspace& workspace) const;
+
   const PointCloudMap& map_;
   SurfPlaneOptions options_;
   std::optional<FloorGrid> floor_;  // with floor_window > 0
