@@ -1,6 +1,6 @@
 // Support height on the real airborne ISPRS samples (about 1 pt/m²): pe and pf against the
 // ground-only reference cloud, beside PCL's ProgressiveMorphologicalFilter.
-//   isprs_study DATA_DIR
+//   isprs_study DATA_DIR [--set NAME=VALUE]...   (estimator parameters over the airborne defaults)
 // The "robot" drives a straight line across each sample on the reference ground (its poses
 // are simulated there, base 0.5 m up); radii are scaled to the point density. A second
 // table repeats pe with the Surf-Plane's floor on (floor_window W, overhead_clearance O):
@@ -106,9 +106,12 @@ struct Sample {
   std::unique_ptr<const SPlaneEstimator> pe;       // the defaults for airborne data, no floor
   std::vector<Eigen::Vector2d> queries;  // where the full cloud stands >= 0.5 m above the ground
   std::vector<double> truth_z;
+  std::vector<std::pair<std::string, std::string>> overrides;  // --set NAME=VALUE, on every estimator
 };
 
-EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf) {
+// The airborne defaults with `overrides` (estimator parameters by name) set over them.
+EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf,
+                                      const std::vector<std::pair<std::string, std::string>>& overrides) {
   EstimatorParameters p;
   p.surf = surf;
   p.base_height = kBase;
@@ -116,12 +119,16 @@ EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf) {
   p.pose_variance_z = 0.01;
   p.traversability.h_crit = 1e3;  // every point is estimated; obstacles are not the question here
   p.map_resolution = 1.0;
+  for (const auto& [name, value] : overrides) p.set(name, value);
+  p.validate();
   return p;
 }
 
-Sample load(const std::string& dir, const std::string& name) {
+Sample load(const std::string& dir, const std::string& name,
+            const std::vector<std::pair<std::string, std::string>>& overrides) {
   Sample s;
   s.name = name;
+  s.overrides = overrides;
   s.full = std::make_shared<const PointCloudMap>(PointCloudMap::load(dir + "/" + name + "-utm.pcd"));
   s.reference = std::make_unique<const PointCloudMap>(PointCloudMap::load(dir + "/" + name + "-utm-ground.pcd"));
   s.truth = std::make_unique<SurfPlaneFitter>(*s.reference, airborneSurf());
@@ -130,7 +137,7 @@ Sample load(const std::string& dir, const std::string& name) {
   s.drive = simulatedDrive(*s.truth, a, b);
   s.pmf = std::make_unique<const PmfGround>(*s.full);
   s.pmf_fit = std::make_unique<SurfPlaneFitter>(s.pmf->map, airborneSurf());
-  s.pe = std::make_unique<const SPlaneEstimator>(s.full, s.drive, airborneEstimator(airborneSurf()));
+  s.pe = std::make_unique<const SPlaneEstimator>(s.full, s.drive, airborneEstimator(airborneSurf(), s.overrides));
   const SurfPlaneFitter surface(*s.full, airborneSurf());
   for (double x = lo.x() + 5; x < hi.x() - 5; x += 3.0)
     for (double y = lo.y() + 5; y < hi.y() - 5; y += 3.0) {
@@ -185,7 +192,7 @@ std::pair<std::size_t, std::vector<std::string>> errors(const Sample& s, const s
 }
 
 void compare(const Sample& s) {
-  EstimatorParameters p = airborneEstimator(airborneSurf());
+  EstimatorParameters p = airborneEstimator(airborneSurf(), s.overrides);
   p.mode = EstimatorMode::kPf;
   const SPlaneEstimator pf(s.full, s.drive, p);
   const auto [n, e] = errors(s, {heightOf(*s.pe), heightOf(pf), heightOf(*s.pmf_fit)});
@@ -197,7 +204,7 @@ void compare(const Sample& s) {
 void floorSweep(const Sample& s) {
   for (const double window : {5.0, 10.0, 20.0}) {
     for (const double overhead : {1.0, 2.0, 4.0}) {
-      const SPlaneEstimator floored(s.full, s.drive, airborneEstimator(airborneSurfWithFloor(window, overhead)));
+      const SPlaneEstimator floored(s.full, s.drive, airborneEstimator(airborneSurfWithFloor(window, overhead), s.overrides));
       const auto [n, e] = errors(s, {heightOf(floored), heightOf(*s.pe), heightOf(*s.pmf_fit)});
       std::printf("| %s | %.0f | %.0f | %zu of %zu | %s | %s | %s |\n", s.name.c_str(), window, overhead, n,
                   s.queries.size(), e[0].c_str(), e[1].c_str(), e[2].c_str());
@@ -208,13 +215,22 @@ void floorSweep(const Sample& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: isprs_study DATA_DIR (e.g. ../shared/data/isprs)\n");
+  std::vector<std::pair<std::string, std::string>> overrides;
+  bool usage = argc < 2 || argc % 2 != 0;
+  for (int i = 2; !usage && i + 1 < argc; i += 2) {
+    const std::string option = argv[i], assignment = argv[i + 1];
+    const std::size_t eq = assignment.find('=');
+    usage = option != "--set" || eq == std::string::npos || eq == 0;
+    if (!usage) overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+  if (usage) {
+    std::fprintf(stderr, "usage: isprs_study DATA_DIR [--set NAME=VALUE]... (e.g. ../shared/data/isprs)\n");
     return 2;
   }
   try {
+    airborneEstimator(airborneSurf(), overrides);  // a bad override fails before any cloud is read
     std::vector<Sample> samples;
-    for (const char* name : {"samp11", "samp51"}) samples.push_back(load(argv[1], name));
+    for (const char* name : {"samp11", "samp51"}) samples.push_back(load(argv[1], name, overrides));
     std::printf("| sample | drive poses | points above ground ≥ 0.5 m | pe RMSE (m) | pf RMSE (m) | PMF RMSE (m) |\n"
                 "| --- | --- | --- | --- | --- | --- |\n");
     for (const Sample& s : samples) compare(s);
