@@ -157,7 +157,7 @@ void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e) const {
 
 // The EP-Plane's tilt leans on the vegetation's top being parallel to the ground, less
 // the tilt trend. Over a bush's rim it is not: the disc holds the dome's flank beside open
-// ground and the top reads 30-45 deg where the ground has 10. The support heights z − h
+// ground and the top reads 30-48 deg where the ground has 10. The support heights z − h
 // around (each Surf-Plane's height less the depth model's h at its own K) follow the ground
 // there, so where the EP-Plane is steep and its Surf-Plane no plane (ring_tilt_slope,
 // ring_tilt_roughness) the tilt is read from them instead: six points on the tilt disc's

@@ -68,7 +68,7 @@ struct EstimatorParameters {
   /// of the tilt disc's radius (tilt_radius_factor × plane_radius), each less the depth
   /// model's h at its own K, and the centre's, through a plane robust to a ring point on
   /// something else. A bush's rim is the case: the Surf-Plane follows the dome's flank
-  /// (30–45° over ground of 10°), the support heights the ground (docs/accuracy.md).
+  /// (30–48° over ground of 10°), the support heights the ground (docs/accuracy.md).
   bool ring_tilt = true;
   double ring_tilt_slope = 0.2617993877991494;  ///< rad (15°, half the default s_crit).
   double ring_tilt_roughness = 0.04;            ///< m, RMS vertical residual of the Surf-Plane.

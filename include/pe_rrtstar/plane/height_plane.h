@@ -4,10 +4,18 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
 namespace pe_rrtstar {
+
+/// A plane z = z0 + g·(x, y) through heights around a common centre, as fitHeightPlane fits it.
+struct HeightPlane {
+  double z0 = 0.0;                                    ///< Height at the common centre, m.
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  ///< (∂z/∂x, ∂z/∂y), m/m.
+  std::size_t used = 0;                               ///< Samples the final fit kept.
+};
 
 /// The least-squares plane z = z0 + g·(x, y) through the consensus of `samples` (x, y, z:
 /// offsets from a common centre and heights, metres): of the planes through any three
@@ -17,12 +25,6 @@ namespace pe_rrtstar {
 /// those samples. None when the consensus holds fewer than four (three fix a plane and
 /// leave nothing to check it by) or only colinear ones. Meant for a handful of samples: it
 /// tries every triple, C(n, 3) 3 × 3 solves (35 for seven).
-struct HeightPlane {
-  double z0 = 0.0;                                    ///< Height at the common centre, m.
-  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  ///< (∂z/∂x, ∂z/∂y), m/m.
-  std::size_t used = 0;                               ///< Samples the final fit kept.
-};
-
 /// \throws InputError if `outlier` is not finite and > 0 or a sample is not finite.
 std::optional<HeightPlane> fitHeightPlane(const std::vector<Eigen::Vector3d>& samples, double outlier);
 

@@ -176,7 +176,7 @@ class SurfPlaneFitter {
   /// that needs no more: fitted over options.radius only, without the wider tilt disc and
   /// without density_gradient (zero), so its normal and variances are those of the plane
   /// radius's own fit. The centre height and K equal fit()'s, which tilts the plane through
-  /// that height. About half a fit's work.
+  /// that height; only the plane radius's points are read.
   SurfPlane fitHeight(double x, double y, SurfPlaneWorkspace& workspace) const;
 
   const SurfPlaneOptions& options() const { return options_; }
