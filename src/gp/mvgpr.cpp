@@ -111,6 +111,11 @@ Eigen::VectorXd GpModel::kernelColumn(const Eigen::Ref<const Eigen::VectorXd>& x
   return hyp_.signal_variance * (r2 * c).exp().matrix();
 }
 
+void GpModel::meanFrom(const Eigen::VectorXd& k, Eigen::Ref<Eigen::VectorXd> mean) const {
+  mean.noalias() = alpha_.transpose() * k;
+  mean += y_mean_.transpose();
+}
+
 double GpModel::quadraticForm(const Eigen::VectorXd& k) const {
   if (variance_solve_ == GpVarianceSolve::kInverse) return k.dot(k_inverse_ * k);
   return chol_.triangularView<Eigen::Lower>().solve(k).squaredNorm();
@@ -130,8 +135,7 @@ void GpModel::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eig
     throw InputError(os.str());
   }
   const Eigen::VectorXd k = kernelColumn(x);
-  mean.noalias() = alpha_.transpose() * k;
-  mean += y_mean_.transpose();
+  meanFrom(k, mean);
   const double s2 = std::max(0.0, hyp_.signal_variance - quadraticForm(k));
   variance = s2 * hyp_.omega.diagonal();
 }
@@ -142,8 +146,7 @@ void GpModel::predictMean(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref
     os << "GP predictMean: mean must have " << alpha_.cols() << " entries (got " << mean.size() << ")";
     throw InputError(os.str());
   }
-  mean.noalias() = alpha_.transpose() * kernelColumn(x);
-  mean += y_mean_.transpose();
+  meanFrom(kernelColumn(x), mean);
 }
 
 GpPrediction GpModel::predict(const Eigen::Ref<const Eigen::VectorXd>& x) const {

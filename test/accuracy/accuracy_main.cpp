@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
       else if (option == "--presets") presets = study::splitList(value);
       else if (option == "--size") scene.size_x = scene.size_y = study::parsePositive("--size", value);
       else if (option == "--resolution") scene.resolution = study::parsePositive("--resolution", value);
-      else if (value.find('=') != std::string::npos) base.set(value.substr(0, value.find('=')), value.substr(value.find('=') + 1));
-      else throw std::invalid_argument("--set '" + value + "' is not NAME=VALUE");
+      else {
+        const auto [name, text] = study::parseAssignment("--set", value);
+        base.set(name, text);
+      }
     }
     base.validate();
     for (const auto& preset : presets) presetSpec(preset);  // an unknown name fails here, before any work

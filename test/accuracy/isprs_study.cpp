@@ -8,6 +8,7 @@
 
 #include "pe_rrtstar/estimation/splane_estimator.h"
 #include "pe_rrtstar/map/point_cloud_map.h"
+#include "study_options.h"
 
 #include <pcl/point_types.h>
 #include <pcl/segmentation/progressive_morphological_filter.h>
@@ -17,7 +18,9 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace pe_rrtstar;
@@ -95,6 +98,9 @@ struct PmfGround {
   }
 };
 
+// Estimator parameters by name (--set NAME=VALUE), set over the airborne defaults.
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
 struct Sample {
   std::string name;
   std::shared_ptr<const PointCloudMap> full;
@@ -106,12 +112,11 @@ struct Sample {
   std::unique_ptr<const SPlaneEstimator> pe;       // the defaults for airborne data, no floor
   std::vector<Eigen::Vector2d> queries;  // where the full cloud stands >= 0.5 m above the ground
   std::vector<double> truth_z;
-  std::vector<std::pair<std::string, std::string>> overrides;  // --set NAME=VALUE, on every estimator
+  Overrides overrides;  // --set NAME=VALUE, on every estimator
 };
 
 // The airborne defaults with `overrides` (estimator parameters by name) set over them.
-EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf,
-                                      const std::vector<std::pair<std::string, std::string>>& overrides) {
+EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf, const Overrides& overrides) {
   EstimatorParameters p;
   p.surf = surf;
   p.base_height = kBase;
@@ -124,8 +129,7 @@ EstimatorParameters airborneEstimator(const SurfPlaneOptions& surf,
   return p;
 }
 
-Sample load(const std::string& dir, const std::string& name,
-            const std::vector<std::pair<std::string, std::string>>& overrides) {
+Sample load(const std::string& dir, const std::string& name, const Overrides& overrides) {
   Sample s;
   s.name = name;
   s.overrides = overrides;
@@ -215,16 +219,16 @@ void floorSweep(const Sample& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::pair<std::string, std::string>> overrides;
-  bool usage = argc < 2 || argc % 2 != 0;
-  for (int i = 2; !usage && i + 1 < argc; i += 2) {
-    const std::string option = argv[i], assignment = argv[i + 1];
-    const std::size_t eq = assignment.find('=');
-    usage = option != "--set" || eq == std::string::npos || eq == 0;
-    if (!usage) overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
-  if (usage) {
-    std::fprintf(stderr, "usage: isprs_study DATA_DIR [--set NAME=VALUE]... (e.g. ../shared/data/isprs)\n");
+  Overrides overrides;
+  try {
+    if (argc < 2 || argc % 2 != 0) throw std::invalid_argument("a data directory and --set NAME=VALUE pairs");
+    for (int i = 2; i + 1 < argc; i += 2) {
+      if (std::string(argv[i]) != "--set") throw std::invalid_argument(std::string("unknown option '") + argv[i] + "'");
+      overrides.push_back(study::parseAssignment("--set", argv[i + 1]));
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "isprs_study: %s\nusage: isprs_study DATA_DIR [--set NAME=VALUE]... (e.g. ../shared/data/isprs)\n",
+                 e.what());
     return 2;
   }
   try {

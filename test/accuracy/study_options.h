@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pe_rrtstar::study {
@@ -44,6 +45,14 @@ inline double parsePositive(const char* option, const std::string& text) {
   if (used == 0 || used != text.size() || !(v > 0.0) || !std::isfinite(v))
     throw std::invalid_argument(std::string(option) + " '" + text + "' is not a finite number > 0");
   return v;
+}
+
+/// NAME=VALUE split at the first '=' (NAME not empty), as a --set option takes it.
+inline std::pair<std::string, std::string> parseAssignment(const char* option, const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument(std::string(option) + " '" + text + "' is not NAME=VALUE");
+  return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
 }  // namespace pe_rrtstar::study

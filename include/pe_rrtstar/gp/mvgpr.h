@@ -98,6 +98,7 @@ class GpModel {
  private:
   Eigen::VectorXd kernelColumn(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   double quadraticForm(const Eigen::VectorXd& k) const;
+  void meanFrom(const Eigen::VectorXd& k, Eigen::Ref<Eigen::VectorXd> mean) const;  // kᵀα + ȳ
 
   GpHyperparameters hyp_;
   GpVarianceSolve variance_solve_;
