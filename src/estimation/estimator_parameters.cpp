@@ -118,7 +118,9 @@ const std::vector<Entry>& table() {
       toggle("ring_tilt", "pe: 1: a steep EP-Plane over a curved top takes its tilt from the support heights on a ring of the tilt disc's radius (bush rims); 0: off",
              [](auto& p) -> auto& { return p.ring_tilt; }),
       real("ring_tilt_slope", "pe: ring_tilt applies where the EP-Plane is at least this steep, rad", [](auto& p) -> auto& { return p.ring_tilt_slope; }),
-      real("ring_tilt_roughness", "pe: ring_tilt applies where the Surf-Plane's RMS height residual is at least this, m", [](auto& p) -> auto& { return p.ring_tilt_roughness; }),
+      real("ring_tilt_roughness", "pe: ring_tilt applies where the Surf-Plane's RMS height residual is at least this, m (below it, angle_gate trusts the top's tilt)", [](auto& p) -> auto& { return p.ring_tilt_roughness; }),
+      real("angle_gate", "pe: where the EP- and Pro-Plane's roll or pitch differ by more than this many combined standard deviations, the tilt is re-read from the ring and, over a smooth top, the Pro-Plane is no surer of the angle than the difference (0: off)",
+           [](auto& p) -> auto& { return p.angle_gate; }),
       {"seed", "seed of the RANSAC and of the GP restarts",
        [](P& p, const std::string& v) { p.surf.seed = p.gp.seed = parseCount("seed", v); },
        [](const P& p) { return std::to_string(p.surf.seed); }},
@@ -184,6 +186,8 @@ void EstimatorParameters::validate() const {
           "must lie in [0, pi/2] rad");
   require(ring_tilt_roughness >= 0.0 && std::isfinite(ring_tilt_roughness), "ring_tilt_roughness",
           ring_tilt_roughness, "must be finite and >= 0 m");
+  require(angle_gate >= 0.0 && std::isfinite(angle_gate), "angle_gate", angle_gate,
+          "must be finite and >= 0 standard deviations (0: off)");
   require(support_floor_rank <= kMaxSupportFloorRank, "support_floor_rank", static_cast<double>(support_floor_rank),
           ("must be at most " + std::to_string(kMaxSupportFloorRank) + " (0: off)").c_str());
 }

@@ -139,15 +139,29 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   if (!e.surf.valid()) return e;  // no map here: nothing to stand on that we know of
   e.has_surface = true;
   e.ep = depth_->epPlane(e.surf);
-  fuseAndEvaluate(e);
+  // Where the two planes' tilts disagree, one of them is wrong: the support heights around
+  // arbitrate, and over a smooth layer the measured tilt outweighs the GP's extrapolation.
+  if (anglesDisagree(e.ep, e.pro, params_.angle_gate)) {
+    if (params_.ring_tilt) tiltFromRing(e);
+    fuseAndEvaluate(e, smoothTop(e.surf));
+    return e;
+  }
+  fuseAndEvaluate(e, false);
   // An obstacle is refused whatever its tilt: only other estimates have a steep tilt re-read.
-  if (params_.ring_tilt && !e.obstacle && tiltFromRing(e)) fuseAndEvaluate(e);
+  if (params_.ring_tilt && !e.obstacle && ringTiltApplies(e) && tiltFromRing(e)) fuseAndEvaluate(e, false);
   return e;
 }
 
-void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e) const {
+bool SPlaneEstimator::smoothTop(const SurfPlane& surf) const {
+  const double roughness = params_.ring_tilt_roughness;
+  return surf.var_z < roughness * roughness;
+}
+
+// With `gate_angles`, the Pro-Plane's angles are gated by the EP-Plane's (withAnglesGated);
+// e.pro keeps the GP's own.
+void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e, bool gate_angles) const {
   FusionWeights w;
-  e.support = fusePlanes(e.ep, e.pro, &w);
+  e.support = fusePlanes(e.ep, gate_angles ? withAnglesGated(e.pro, e.ep, params_.angle_gate) : e.pro, &w);
   e.w_z = w.z;
   e.w_roll = w.roll;
   e.w_pitch = w.pitch;
@@ -162,10 +176,11 @@ void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e) const {
 // there, so where the EP-Plane is steep and its Surf-Plane no plane (ring_tilt_slope,
 // ring_tilt_roughness) the tilt is read from them instead: six points on the tilt disc's
 // radius and the centre, a plane through them robust to a ring point on a rock or a trunk.
+bool SPlaneEstimator::ringTiltApplies(const TerrainEstimate& e) const {
+  return slopeAngle({e.ep.roll, e.ep.pitch}) >= params_.ring_tilt_slope && !smoothTop(e.surf);
+}
+
 bool SPlaneEstimator::tiltFromRing(TerrainEstimate& e) const {
-  if (slopeAngle({e.ep.roll, e.ep.pitch}) < params_.ring_tilt_slope) return false;
-  const double roughness = params_.ring_tilt_roughness;
-  if (e.surf.var_z < roughness * roughness) return false;
   const double rho = params_.surf.tiltRadius();
   std::vector<Eigen::Vector3d> samples{{0.0, 0.0, e.ep.z}};
   samples.reserve(1 + kRingPoints);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <tuple>
 
 namespace pe_rrtstar::study {
 namespace {
@@ -155,6 +156,29 @@ TEST_P(AccuracyOnPreset, RingTiltReadsTheGroundAtBushRims) {
   EXPECT_LT(sq(on.rmse_roll) + sq(on.rmse_pitch), sq(off.rmse_roll) + sq(off.rmse_pitch));
   EXPECT_LE(sq(f.defaults.pe_far.rmse_roll) + sq(f.defaults.pe_far.rmse_pitch),
             sq(f.flipped.pe_far.rmse_roll) + sq(f.flipped.pe_far.rmse_pitch));
+}
+
+// angle_gate (on by default) against the truth. Beside the drive the GP predicts the
+// drive's own tilt, sure of it to a degree or so; where the ground the drive did not cross
+// is steeper (a bank beside garden seed 1's drive), the smooth layer's measured tilt and
+// the support heights around are right. Within 2 m and within 10 m of the drive: no more
+// normals more than 10 deg off, and no larger angle error (roll and pitch squared errors
+// summed); heights are fused apart from the angles, so the bound alone moves them.
+TEST_P(AccuracyOnPreset, AngleGateReadsTheGroundBesideTheDrive) {
+  EstimatorParameters off;
+  off.angle_gate = 0.0;
+  const SceneAccuracy on = runScene(GetParam(), 1, EstimatorParameters{}), without = runScene(GetParam(), 1, off);
+  ASSERT_EQ(on.pe_far.points, without.pe_far.points);
+  const auto sq = [](double v) { return v * v; };
+  for (const auto& [name, with, plain] : {std::tuple{"within 2 m", on.pe_near, without.pe_near},
+                                          std::tuple{"within 10 m", on.pe_far, without.pe_far}}) {
+    std::cout << "  " << GetParam() << ", " << name << ": normals > 10 deg off " << with.tilted << " of "
+              << with.points << " (without angle_gate " << plain.tilted << "); roll / pitch RMSE "
+              << degrees(with.rmse_roll) << " / " << degrees(with.rmse_pitch) << " deg (without "
+              << degrees(plain.rmse_roll) << " / " << degrees(plain.rmse_pitch) << ")\n";
+    EXPECT_LE(with.tilted, plain.tilted) << name;
+    EXPECT_LE(sq(with.rmse_roll) + sq(with.rmse_pitch), sq(plain.rmse_roll) + sq(plain.rmse_pitch)) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, AccuracyOnPreset, ::testing::Values("hillside", "garden", "park"));

@@ -60,6 +60,10 @@ TEST(EstimatorParameters, SetByNameReachesTheField) {
   EXPECT_DOUBLE_EQ(p.ring_tilt_slope, 0.3);
   p.set("ring_tilt_roughness", "0.05");
   EXPECT_DOUBLE_EQ(p.ring_tilt_roughness, 0.05);
+  p.set("angle_gate", "0");
+  EXPECT_DOUBLE_EQ(p.angle_gate, 0.0);
+  p.set("angle_gate", "4.5");
+  EXPECT_DOUBLE_EQ(p.angle_gate, 4.5);
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -107,7 +111,10 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
                                     {"ring_tilt_slope", "2"},
                                     {"ring_tilt_slope", "nan"},
                                     {"ring_tilt_roughness", "-0.01"},
-                                    {"ring_tilt_roughness", "inf"}}) {
+                                    {"ring_tilt_roughness", "inf"},
+                                    {"angle_gate", "-1"},
+                                    {"angle_gate", "inf"},
+                                    {"angle_gate", "nan"}}) {
     p = {};
     p.set(name, value);
     try {

@@ -37,5 +37,43 @@ TEST(Fusion, DegenerateVariances) {
   EXPECT_TRUE(std::isfinite(fusePlanes(vague, unknown).z));
 }
 
+// The gate compares each angle against k standard deviations of both planes combined, and
+// raises only the Pro-Plane's variance of an angle that differs by more.
+TEST(Fusion, AnglesGatedWhereThePlanesDisagree) {
+  const PlaneEstimate ep{1.0, 0.30, 0.02, 0.01, 0.0004, 0.0004};
+  const PlaneEstimate pro{0.2, 0.00, 0.00, 0.01, 0.0001, 0.0001};  // roll 13 sigmas off, pitch 0.9
+  EXPECT_TRUE(anglesDisagree(ep, pro, 3.0));
+  EXPECT_TRUE(anglesDisagree(pro, ep, 3.0));
+  EXPECT_FALSE(anglesDisagree(ep, pro, 20.0));
+  EXPECT_FALSE(anglesDisagree(ep, pro, 0.0)) << "0 compares nothing";
+  const PlaneEstimate g = withAnglesGated(pro, ep, 3.0);
+  EXPECT_DOUBLE_EQ(g.var_roll, 0.30 * 0.30);
+  EXPECT_DOUBLE_EQ(g.var_pitch, pro.var_pitch) << "pitch agrees within 3 sigmas";
+  EXPECT_EQ(g.z, pro.z);
+  EXPECT_EQ(g.var_z, pro.var_z);
+  EXPECT_EQ(g.roll, pro.roll);
+  // Fused, the EP-Plane's roll now dominates: weight of the Pro-Plane 0.0004 / (0.0004 + 0.09).
+  FusionWeights w;
+  fusePlanes(ep, g, &w);
+  EXPECT_NEAR(w.roll, 0.0004 / 0.0904, 1e-12);
+  // Within the gate nothing changes; a variance already above the square is kept.
+  EXPECT_DOUBLE_EQ(withAnglesGated(pro, ep, 20.0).var_roll, pro.var_roll);
+  PlaneEstimate wide = pro;
+  wide.var_roll = 0.2;
+  EXPECT_DOUBLE_EQ(withAnglesGated(wide, ep, 0.5).var_roll, 0.2);
+}
+
+TEST(Fusion, TheGateIgnoresUnknownAngles) {
+  const PlaneEstimate pro{0.0, 0.0, 0.0, 0.01, 0.0001, 0.0001};
+  const PlaneEstimate nan_ep{0.0, NAN, NAN, 0.01, 0.0004, 0.0004};
+  const PlaneEstimate vague_ep{0.0, 1.0, 1.0, 0.01, INFINITY, INFINITY};
+  for (const PlaneEstimate& ep : {nan_ep, vague_ep}) {
+    EXPECT_FALSE(anglesDisagree(ep, pro, 3.0));
+    const PlaneEstimate g = withAnglesGated(pro, ep, 3.0);
+    EXPECT_EQ(g.var_roll, pro.var_roll);
+    EXPECT_EQ(g.var_pitch, pro.var_pitch);
+  }
+}
+
 }  // namespace
 }  // namespace pe_rrtstar

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -238,6 +239,45 @@ TEST(SPlaneEstimatorSlope, TheRingKeepsASteepSlopeAndLeavesASmoothOne) {
         EXPECT_EQ(e.ep.pitch, u.ep.pitch) << "a smooth top keeps its own tilt";
     }
   }
+}
+
+// Level ground for x < 1, a bank rising at `bank` beyond it, smooth (1 cm of scatter).
+std::shared_ptr<const PointCloudMap> bankMap(double bank) {
+  std::vector<Eigen::Vector3d> pts;
+  std::uint64_t seed = 5;
+  for (int i = 0; i <= 200; ++i) {
+    for (int j = 0; j <= 200; ++j) {
+      const double x = -1.5 + 0.02 * i, y = -2.0 + 0.02 * j;
+      pts.emplace_back(x, y, std::max(0.0, x - 1.0) * std::tan(bank) + 0.01 * test::gaussian(seed));
+    }
+  }
+  return std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(pts));
+}
+
+// angle_gate: a drive along the foot of a bank (level, along x = 0) predicts level ground
+// 1.5-1.8 m away, up the bank, and the GP is sure of it there (its length scale is metres).
+// The smooth bank's own tilt disagrees by many standard deviations: with the gate the
+// support reads the bank; without it the Pro-Plane's level tilt wins most of the fusion.
+TEST(SPlaneEstimatorSlope, TheAngleGateReadsABankBesideALevelDrive) {
+  const double bank = radians(25.0);
+  const auto map = bankMap(bank);
+  EstimatorParameters off = parameters(EstimatorMode::kPe);
+  off.angle_gate = 0.0;
+  const SPlaneEstimator gated(map, contourDrive(0.0), parameters(EstimatorMode::kPe)), plain(map, contourDrive(0.0), off);
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(1.5, -0.5), Eigen::Vector2d(1.8, 0.0), Eigen::Vector2d(1.6, 0.7)}) {
+    const TerrainEstimate e = gated.estimate(q.x(), q.y()), u = plain.estimate(q.x(), q.y());
+    SCOPED_TRACE("at " + std::to_string(q.x()) + ", " + std::to_string(q.y()));
+    ASSERT_TRUE(e.has_surface && u.has_surface);
+    EXPECT_NEAR(slopeAngle({e.ep.roll, e.ep.pitch}), bank, radians(2.0)) << "the EP-Plane reads the bank";
+    EXPECT_LT(std::abs(e.pro.pitch), radians(3.0)) << "the GP predicts the drive's level ground";
+    EXPECT_NEAR(e.slope, bank, radians(2.0));
+    EXPECT_LT(u.slope, 0.5 * bank) << "without the gate the GP's tilt wins";
+    EXPECT_EQ(e.pro.var_pitch, u.pro.var_pitch) << "the estimate reports the GP's own variance";
+  }
+  // Level ground by the drive: the planes agree and the gate changes nothing.
+  const TerrainEstimate e = gated.estimate(0.4, 0.3), u = plain.estimate(0.4, 0.3);
+  EXPECT_EQ(e.support.pitch, u.support.pitch);
+  EXPECT_EQ(e.support.roll, u.support.roll);
 }
 
 TEST_F(SPlaneEstimatorTest, OutsideTheMapHasNoSurface) {

@@ -72,6 +72,16 @@ struct EstimatorParameters {
   bool ring_tilt = true;
   double ring_tilt_slope = 0.2617993877991494;  ///< rad (15°, half the default s_crit).
   double ring_tilt_roughness = 0.04;            ///< m, RMS vertical residual of the Surf-Plane.
+  /// pe mode: where the EP-Plane's roll or pitch differs from the Pro-Plane's by more than
+  /// this many standard deviations of the two combined, the EP-Plane's tilt is re-read from
+  /// the ring (ring_tilt, without its slope and roughness limits) and, if the Surf-Plane is
+  /// smooth (RMS residual below ring_tilt_roughness: a layer, whose top follows the ground),
+  /// the Pro-Plane's variance of each angle that still differs so is raised to the squared
+  /// difference before fusion (withAnglesGated). The GP's angle variance beside the drive is
+  /// its smoothness assumption, not a measurement: a drive along the foot of a bank
+  /// predicts its level ground 1–2 m up the bank with σ of about 1° (docs/accuracy.md).
+  /// 0 turns it off.
+  double angle_gate = 3.0;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
   /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing

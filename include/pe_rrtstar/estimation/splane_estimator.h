@@ -60,8 +60,13 @@ class SPlaneEstimator : public TerrainEstimator {
   template <class F>
   void forEachDiscHeight(const TerrainEstimate& e, F&& f) const;
   void boundAndRigidFraction(TerrainEstimate& e) const;
+  // The Surf-Plane's RMS residual is below ring_tilt_roughness: a layer, not a curved top.
+  bool smoothTop(const SurfPlane& surf) const;
+  // ring_tilt's limits: a steep EP-Plane over a top that is not smooth.
+  bool ringTiltApplies(const TerrainEstimate& e) const;
+  // The EP-Plane's tilt from the support heights around; false (kept) without a plane.
   bool tiltFromRing(TerrainEstimate& e) const;
-  void fuseAndEvaluate(TerrainEstimate& e) const;
+  void fuseAndEvaluate(TerrainEstimate& e, bool gate_angles) const;
   PlaneEstimate proWithMapPrior(double x, double y) const;
 
   static constexpr int kRingPoints = 6;  // tiltFromRing's ring
