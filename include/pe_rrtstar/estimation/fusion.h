@@ -25,10 +25,11 @@ PlaneEstimate fusePlanes(const PlaneEstimate& ep, const PlaneEstimate& pro, Fusi
 /// infinite variance never differs; `sigmas` <= 0 compares nothing (false).
 bool anglesDisagree(const PlaneEstimate& a, const PlaneEstimate& b, double sigmas);
 
-/// `pro` with the variance of its roll, and of its pitch, raised to at least the squared difference
-/// from `ep`'s where the two differ by more than `sigmas` combined standard deviations (as
-/// anglesDisagree tests each): so fused, the Pro-Plane is not more certain of that angle
-/// than its disagreement with the EP-Plane. Heights and the other angle are kept.
+/// `pro` with the variance of its roll, and of its pitch, raised to at least the squared
+/// difference from `ep`'s where the two differ by more than `sigmas` combined standard
+/// deviations (as anglesDisagree tests each): so fused, the Pro-Plane is not more certain
+/// of that angle than its disagreement with the EP-Plane. Heights and the other angle are
+/// kept.
 PlaneEstimate withAnglesGated(const PlaneEstimate& pro, const PlaneEstimate& ep, double sigmas);
 
 }  // namespace pe_rrtstar

@@ -23,7 +23,9 @@ class WorkspacePool;
 /// the robot's previous trajectory (paper IV-C), in one of three modes:
 /// - pe: Surf-Plane on the map; Pro-Plane from the trajectory's MV-GPR; EP-Plane = Surf-Plane
 ///   minus the vegetation depth GP; S-Plane = their uncertainty-weighted fusion; then
-///   ObsCheck (h = z_Surf − z_S > h_crit) and τ.
+///   ObsCheck (h = z_Surf − z_S > h_crit) and τ. Where the EP-Plane's tilt is not to be
+///   trusted (ring_tilt) or the two planes' tilts disagree (angle_gate) the tilt is re-read
+///   from the support heights around first (EstimatorParameters says when).
 /// - pf: the Surf-Plane is taken as the ground (PF-RRT*); τ from slope, roughness and
 ///   sparsity (PUTN-style); never an obstacle by height, since h = 0.
 /// - pro: the Pro-Plane is the ground; the map is not used (no obstacles are seen).
