@@ -142,13 +142,16 @@ TerrainEstimate SPlaneEstimator::computePe(double x, double y) const {
   // Where the two planes' tilts disagree, one of them is wrong: the support heights around
   // arbitrate, and over a smooth layer the measured tilt outweighs the GP's extrapolation.
   if (anglesDisagree(e.ep, e.pro, params_.angle_gate)) {
-    if (params_.ring_tilt) tiltFromRing(e);
+    if (params_.ring_tilt) e.tilt_from_ring = tiltFromRing(e);
     fuseAndEvaluate(e, smoothTop(e.surf));
     return e;
   }
   fuseAndEvaluate(e, false);
   // An obstacle is refused whatever its tilt: only other estimates have a steep tilt re-read.
-  if (params_.ring_tilt && !e.obstacle && ringTiltApplies(e) && tiltFromRing(e)) fuseAndEvaluate(e, false);
+  if (params_.ring_tilt && !e.obstacle && ringTiltApplies(e) && tiltFromRing(e)) {
+    e.tilt_from_ring = true;
+    fuseAndEvaluate(e, false);
+  }
   return e;
 }
 
@@ -161,7 +164,8 @@ bool SPlaneEstimator::smoothTop(const SurfPlane& surf) const {
 // e.pro keeps the GP's own.
 void SPlaneEstimator::fuseAndEvaluate(TerrainEstimate& e, bool gate_angles) const {
   FusionWeights w;
-  e.support = fusePlanes(e.ep, gate_angles ? withAnglesGated(e.pro, e.ep, params_.angle_gate) : e.pro, &w);
+  e.angles_gated = gate_angles && anglesDisagree(e.pro, e.ep, params_.angle_gate);
+  e.support = fusePlanes(e.ep, e.angles_gated ? withAnglesGated(e.pro, e.ep, params_.angle_gate) : e.pro, &w);
   e.w_z = w.z;
   e.w_roll = w.roll;
   e.w_pitch = w.pitch;

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   for (const auto& preset : presets) {
     std::vector<study::ModeErrors> pe_far, pf_far, pro_far, pe_near, pro_near, pe_lattice_far, pe_bush_rim;
     std::vector<study::VegetationErrors> grass_height, bush_height;
-    std::size_t trunk_q = 0, trunk_f = 0, grass_q = 0, grass_f = 0;
+    std::size_t trunk_q = 0, trunk_f = 0, grass_q = 0, grass_f = 0, ring = 0, gated = 0;
     double seconds = 0.0;
     for (int s = first_seed; s < first_seed + seeds; ++s) {
       const auto a = study::runScene(preset, static_cast<std::uint64_t>(s), base, scene);
@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
       grass_q += a.grass_queries;
       grass_f += a.grass_flagged;
       seconds += a.estimate_seconds;
+      ring += a.pe_tilt_from_ring;
+      gated += a.pe_angles_gated;
     }
     const auto pe = study::pool(pe_far);
     row(preset.c_str(), "pe, ≤ 10 m", pe);
@@ -95,16 +97,18 @@ int main(int argc, char** argv) {
     row(preset.c_str(), "pro, ≤ 2 m", study::pool(pro_near));
     row(preset.c_str(), "pe on the lattice, ≤ 10 m", study::pool(pe_lattice_far));
     row(preset.c_str(), "pe at bush rims, ≤ 10 m", study::pool(pe_bush_rim));
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %zu / %zu (%.1f%%) | %zu / %zu | %.1f µs |", preset.c_str(), trunk_f, trunk_q,
-                  trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,
-                  pe.points ? 1e6 * seconds / pe.points : 0.0);
+    const auto share = [&pe](std::size_t n) { return pe.points ? 100.0 * static_cast<double>(n) / static_cast<double>(pe.points) : 0.0; };
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "| %s | %zu / %zu (%.1f%%) | %zu / %zu | %.1f µs | %zu (%.1f%%) | %zu (%.1f%%) |",
+                  preset.c_str(), trunk_f, trunk_q, trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,
+                  pe.points ? 1e6 * seconds / pe.points : 0.0, ring, share(ring), gated, share(gated));
     obstacle_rows.push_back(buf);
     vegetation_rows.push_back(vegetationRow(preset, "grass", study::pool(grass_height)));
     vegetation_rows.push_back(vegetationRow(preset, "bush", study::pool(bush_height)));
   }
-  std::printf("\n| preset | trunk queries flagged | grass ≤ 0.25 m flagged | mean pe estimate (cold) |\n"
-              "| --- | --- | --- | --- |\n");
+  std::printf("\n| preset | trunk queries flagged | grass ≤ 0.25 m flagged | mean pe estimate (cold) | "
+              "pe, ≤ 10 m: tilt from the ring | pe, ≤ 10 m: angles gated |\n"
+              "| --- | --- | --- | --- | --- | --- |\n");
   for (const auto& r : obstacle_rows) std::printf("%s\n", r.c_str());
   std::printf("\n| preset | vegetation | points | mean true height (cm) | h − true height, mean (cm) | "
               "h − visible top, mean (cm) | h − visible top, RMSE (cm) |\n"

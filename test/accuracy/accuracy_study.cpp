@@ -127,6 +127,10 @@ SceneAccuracy runScene(const std::string& preset, std::uint64_t seed, const Esti
     const TerrainEstimate e = pe.estimate(p.x(), p.y());
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pe_far.add(e, truth);
+    if (e.has_surface) {
+      out.pe_tilt_from_ring += e.tilt_from_ring;
+      out.pe_angles_gated += e.angles_gated;
+    }
     if (vegetation.kind == VegetationKind::kGrass) grass_height.add(e, vegetation);
     if (vegetation.kind == VegetationKind::kBush) bush_height.add(e, vegetation);
     if (nearBushRim(truth, p, pe.parameters().surf.tiltRadius())) pe_bush_rim.add(e, truth);

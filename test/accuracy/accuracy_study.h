@@ -51,6 +51,8 @@ struct SceneAccuracy {
   std::size_t grass_queries = 0;          ///< Grass ≤ 0.25 m, no obstacle or bush in the disc.
   std::size_t grass_flagged = 0;          ///< ... flagged as obstacle.
   double estimate_seconds = 0.0;          ///< Wall time of the pe estimates (cold cache).
+  std::size_t pe_tilt_from_ring = 0;      ///< pe_far's points whose tilt the ring re-read.
+  std::size_t pe_angles_gated = 0;        ///< pe_far's points whose fusion gated the angles.
 };
 
 /// Generates the scene (with `scene`'s size and resolution), builds the three estimators with

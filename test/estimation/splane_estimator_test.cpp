@@ -237,6 +237,8 @@ TEST(SPlaneEstimatorSlope, TheRingKeepsASteepSlopeAndLeavesASmoothOne) {
         EXPECT_NE(e.ep.pitch, u.ep.pitch) << "the ring ran (its plane is not the Surf-Plane's)";
       else
         EXPECT_EQ(e.ep.pitch, u.ep.pitch) << "a smooth top keeps its own tilt";
+      EXPECT_EQ(e.tilt_from_ring, scatter > ring.parameters().ring_tilt_roughness);
+      EXPECT_FALSE(u.tilt_from_ring);
     }
   }
 }
@@ -273,11 +275,14 @@ TEST(SPlaneEstimatorSlope, TheAngleGateReadsABankBesideALevelDrive) {
     EXPECT_NEAR(e.slope, bank, radians(2.0));
     EXPECT_LT(u.slope, 0.5 * bank) << "without the gate the GP's tilt wins";
     EXPECT_EQ(e.pro.var_pitch, u.pro.var_pitch) << "the estimate reports the GP's own variance";
+    EXPECT_TRUE(e.angles_gated && e.tilt_from_ring);
+    EXPECT_FALSE(u.angles_gated || u.tilt_from_ring) << "a smooth top: ring_tilt's limits keep it out";
   }
   // Level ground by the drive: the planes agree and the gate changes nothing.
   const TerrainEstimate e = gated.estimate(0.4, 0.3), u = plain.estimate(0.4, 0.3);
   EXPECT_EQ(e.support.pitch, u.support.pitch);
   EXPECT_EQ(e.support.roll, u.support.roll);
+  EXPECT_FALSE(e.angles_gated || e.tilt_from_ring);
 }
 
 TEST_F(SPlaneEstimatorTest, OutsideTheMapHasNoSurface) {

@@ -39,6 +39,12 @@ struct TerrainEstimate {
   /// structure (a trunk, a rock) that the robust fit looked past.
   double rigid_fraction = 0.0;
   bool obstacle = false;           ///< ObsCheck: h > h_crit, or rigid_fraction > obstacle_fraction.
+  /// pe: the EP-Plane's tilt was re-read from the support heights around (ring_tilt, or
+  /// angle_gate where the planes' tilts disagreed).
+  bool tilt_from_ring = false;
+  /// pe: the fusion raised the Pro-Plane's variance of an angle to its disagreement with
+  /// the EP-Plane's (angle_gate over a smooth top); `pro` keeps the GP's own variances.
+  bool angles_gated = false;
 
   /// A robot may stand here: a surface, no obstacle, τ < 1.
   bool traversable() const { return has_surface && !obstacle && traversability < 1.0; }
