@@ -116,6 +116,7 @@ row "start beside a tree (the padded body over the trunk)" plan "$work/g/scene.c
 row "the same with start_escape 0" plan "$work/g/scene.cfg" --quiet --set planner.time_limit=0.5 \
   --set problem.start.x=1.523 --set problem.start.y=-1.512 --set problem.start_escape=0
 plan "start_escape 2" --set problem.start_escape=2
+plan "start_retrace 12" --set problem.start_retrace=12
 row "goal beside a tree, goal threshold 0.05" plan "$work/g/scene.cfg" --quiet --set planner.time_limit=0.5 \
   --set problem.goal.x=1.523 --set problem.goal.y=-1.512 --set problem.threshold=0.05
 row "goal unreachable (wall across the map)" plan "$cfg" --quiet --set planner.time_limit=1 \

@@ -119,9 +119,10 @@ pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()
 # After a start escape (report.json's start_escape) the move from the start is not checked:
-# the planner's path begins at the second waypoint.
-escaped = bool(r.get("start_escape"))
-planned = r["path"][1:] if escaped else r["path"]
+# the planner's path begins after the start and the escape's via points (a retrace).
+escape = r.get("start_escape")
+escaped = bool(escape)
+planned = r["path"][1 + len(escape.get("via", [])):] if escaped else r["path"]
 pts = [(w["x"], w["y"]) for w in planned]
 if any(w["tau"] >= 1 for w in planned): print("waypoint-tau>=1"); sys.exit()
 side = step * math.sqrt(2.0)

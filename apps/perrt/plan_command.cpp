@@ -100,7 +100,10 @@ std::vector<Eigen::Vector2d> solutionWaypoints(const PlanningProblem& p) {
   const auto path = p.pdef->getSolutionPath();
   if (!path) return {};
   std::vector<Eigen::Vector2d> w = pe_rrtstar::ompl_layer::waypoints(*path->as<ompl::geometric::PathGeometric>());
-  if (p.start_escape) w.insert(w.begin(), p.start_escape->from);
+  if (const auto& escape = p.start_escape) {
+    w.insert(w.begin(), escape->via.begin(), escape->via.end());
+    w.insert(w.begin(), escape->from);
+  }
   return w;
 }
 
@@ -206,10 +209,14 @@ int runPlan(const std::vector<std::string>& args) {
   const PlanningProblem problem = makeProblem(config, inputs, registry, config.planner.name);
   std::cout << "perrt plan: " << config.planner.name << " for " << config.planner.time_limit << " s from ("
             << config.problem.start.transpose() << ") to (" << config.problem.goal.transpose() << ")\n";
-  if (const auto& escape = problem.start_escape)
-    std::cout << "perrt plan: the start " << escape->reason << "; planning from (" << escape->to.transpose() << "), "
-              << (escape->to - escape->from).norm() << " m away (problem.start_escape = " << config.problem.start_escape
-              << " m)\n";
+  if (const auto& escape = problem.start_escape) {
+    std::cout << "perrt plan: the start " << escape->reason << "; planning from (" << escape->to.transpose() << "), ";
+    if (escape->via.empty())
+      std::cout << escape->length() << " m away (problem.start_escape = " << config.problem.start_escape << " m)\n";
+    else
+      std::cout << escape->length() << " m back along the trajectory (problem.start_retrace = "
+                << config.problem.start_retrace << " m)\n";
+  }
   const RunStats stats = solveWithProgress(*problem.planner, config.planner.time_limit, !quiet);
 
   const bool exact = problem.pdef->hasExactSolution();
@@ -229,11 +236,16 @@ int runPlan(const std::vector<std::string>& args) {
   const bool path_valid = solutionPassesCheck(problem);
   report["path_valid"] = path_valid;
   report["start_escape"] = nullptr;
-  if (const auto& escape = problem.start_escape)
+  if (const auto& escape = problem.start_escape) {
+    nlohmann::json via = nlohmann::json::array();
+    for (const Eigen::Vector2d& v : escape->via) via.push_back({{"x", v.x()}, {"y", v.y()}});
     report["start_escape"] = {{"from", {{"x", escape->from.x()}, {"y", escape->from.y()}}},
                               {"to", {{"x", escape->to.x()}, {"y", escape->to.y()}}},
+                              {"via", via},
                               {"distance", (escape->to - escape->from).norm()},
+                              {"length", escape->length()},
                               {"reason", escape->reason}};
+  }
   // Why there is no exact path, as far as the goal region tells: closed to every path, or
   // open but not reached.
   std::optional<pe_rrtstar::ompl_layer::GoalRegionCheck> goal_region;

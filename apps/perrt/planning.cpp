@@ -115,6 +115,8 @@ PlanningProblem makeProblem(const pe_rrtstar::PlanConfig& config, const Planning
   in.goal = config.problem.goal;
   in.threshold = config.problem.threshold;
   in.start_escape = config.problem.start_escape;
+  in.start_retrace = config.problem.start_retrace;
+  in.drive = pe_rrtstar::ompl_layer::drivePositions(inputs.trajectory);
   in.terrain_on_lattice = config.problem.terrain_lattice;
   in.origin = config.file.source();
   pe_rrtstar::ompl_layer::TerrainProblem problem = pe_rrtstar::ompl_layer::makeTerrainProblem(in);

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace pe_rrtstar::ompl_layer {
 namespace {
@@ -45,6 +46,13 @@ void validateInputs(const TerrainProblemInputs& in) {
   if (!(in.start_escape >= 0.0 && in.start_escape <= 1.0))
     throw InputError(in.origin + ": start_escape must lie in [0, 1] m, a move under the robot (got " +
                      formatShortest(in.start_escape) + ")");
+  if (!(in.start_retrace >= 0.0 && in.start_retrace <= 10.0))
+    throw InputError(in.origin + ": start_retrace must lie in [0, 10] m of the drive (got " +
+                     formatShortest(in.start_retrace) + ")");
+  for (std::size_t i = 0; i < in.drive.size(); ++i)
+    if (!in.drive[i].allFinite())
+      throw InputError(in.origin + ": drive position " + std::to_string(i) + " " + point(in.drive[i]) +
+                       " is not finite");
 }
 
 // The estimator the checker, objective and terrain planners read.
@@ -140,10 +148,41 @@ std::optional<Eigen::Vector2d> nearestPassingPoint(const Eigen::Vector2d& centre
   return found;
 }
 
+// The first point that endpointProblem() passes on the way back along the drive from the
+// start (TerrainProblemInputs::start_retrace), walked every 5 cm or less of each segment;
+// none when the drive does not end under the robot or no point within reach passes.
+std::optional<StartEscape> retracedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
+                                         const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
+  if (!(in.start_retrace > 0.0) || in.drive.empty() || (in.drive.back() - in.start).norm() > 0.5 * in.body.length)
+    return std::nullopt;
+  constexpr double kStep = 0.05;  // m
+  StartEscape escape{in.start, in.start, "", {}};
+  double walked = 0.0;
+  Eigen::Vector2d from = in.start;
+  for (auto next = in.drive.rbegin(); next != in.drive.rend() && walked < in.start_retrace; ++next) {
+    const double segment = (*next - from).norm();
+    if (segment == 0.0) continue;  // a pose where the last one was (or the start itself)
+    const int steps = std::max(1, static_cast<int>(std::ceil(segment / kStep)));
+    for (int k = 1; k <= steps; ++k) {
+      const double along = segment * k / steps;
+      if (walked + along > in.start_retrace) return std::nullopt;
+      const Eigen::Vector2d p = from + (*next - from) * (static_cast<double>(k) / steps);
+      if (endpointProblem(p, si, estimator, obstacles).empty()) {
+        escape.to = p;
+        return escape;
+      }
+    }
+    walked += segment;
+    from = *next;
+    escape.via.push_back(from);
+  }
+  return std::nullopt;
+}
+
 // The start the planners plan from: `in.start` when endpointProblem() passes it; else, with
-// in.start_escape > 0, the nearest point within it that passes (recorded in `escape`);
-// else an InputError naming the problem, unless !in.check_endpoint_terrain: then the
-// planner gets the start as it is.
+// in.start_escape > 0, the nearest point within it that passes, or else the first back
+// along the drive within in.start_retrace (recorded in `escape`); else an InputError naming
+// the problem, unless !in.check_endpoint_terrain: then the planner gets the start as it is.
 Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
                              const TerrainEstimator& estimator, const ObstacleSet& obstacles,
                              std::optional<StartEscape>& escape) {
@@ -154,16 +193,25 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
   if (in.start_escape > 0.0) {
     constexpr double kStep = 0.05;  // m
     if (const auto to = nearestPassingPoint(in.start, in.start_escape, kStep, si, estimator, obstacles)) {
-      escape = StartEscape{in.start, *to, problem};
+      escape = StartEscape{in.start, *to, problem, {}};
       return *to;
     }
+  }
+  if (auto retraced = retracedStart(in, si, estimator, obstacles)) {
+    retraced->reason = problem;
+    escape = std::move(retraced);
+    return escape->to;
   }
   if (!in.check_endpoint_terrain) return in.start;
   const bool terrain = !terrainProblem(in.start, estimator).empty();
   const std::string message = where + (terrain ? latticeNote(in.start, estimator) : "") + " " + problem;
-  if (!(in.start_escape > 0.0)) throw InputError(message);
-  throw InputError(message + ", and no point within start_escape = " + formatShortest(in.start_escape) +
-                   " m of it passes the checks");
+  std::vector<std::string> tried;
+  if (in.start_escape > 0.0) tried.push_back("within start_escape = " + formatShortest(in.start_escape) + " m of it");
+  if (in.start_retrace > 0.0 && !in.drive.empty())
+    tried.push_back("within start_retrace = " + formatShortest(in.start_retrace) + " m back along the drive");
+  if (tried.empty()) throw InputError(message);
+  throw InputError(message + ", and no point " + (tried.size() == 2 ? tried[0] + " or " + tried[1] : tried[0]) +
+                   " passes the checks");
 }
 
 // The goal must have terrain to stand on, and some point of its region must pass what a
@@ -203,6 +251,16 @@ ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in, 
 }
 
 }  // namespace
+
+double StartEscape::length() const {
+  double total = 0.0;
+  Eigen::Vector2d at = from;
+  for (const Eigen::Vector2d& p : via) {
+    total += (p - at).norm();
+    at = p;
+  }
+  return total + (to - at).norm();
+}
 
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& in) {
   validateInputs(in);
@@ -286,7 +344,15 @@ TerrainProblemInputs sceneProblemInputs(const Scene& scene, std::shared_ptr<cons
   in.start = scene.start;
   in.goal = scene.goal;
   in.threshold = ProblemConfig{}.threshold;
+  in.drive = drivePositions(scene.trajectory);
   return in;
+}
+
+std::vector<Eigen::Vector2d> drivePositions(const std::vector<Pose>& trajectory) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(trajectory.size());
+  for (const Pose& p : trajectory) out.push_back(p.position.head<2>());
+  return out;
 }
 
 }  // namespace pe_rrtstar::ompl_layer

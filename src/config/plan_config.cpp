@@ -75,13 +75,17 @@ void readProblem(PlanConfig& c) {
       p.start_escape = nonNegative(*e);
       if (p.start_escape > 1.0) throwEntryError(*e, "must be <= 1 m (a move under the robot)");
     }
+    else if (k == "start_retrace") {
+      p.start_retrace = nonNegative(*e);
+      if (p.start_retrace > 10.0) throwEntryError(*e, "must be <= 10 m (of the trajectory walked back)");
+    }
     else if (k == "terrain_lattice") p.terrain_lattice = entryBoolean(*e);
     else if (k == "bounds.low.x") low.x() = number(*e);
     else if (k == "bounds.low.y") low.y() = number(*e);
     else if (k == "bounds.high.x") high.x() = number(*e);
     else if (k == "bounds.high.y") high.y() = number(*e);
     else throwEntryError(*e, "unknown key in [problem] (map, trajectory, start.x, start.y, goal.x, goal.y, threshold, "
-                             "start_escape, terrain_lattice, bounds.low.x, bounds.low.y, bounds.high.x, bounds.high.y)");
+                             "start_escape, start_retrace, terrain_lattice, bounds.low.x, bounds.low.y, bounds.high.x, bounds.high.y)");
   }
   for (const char* k : {"map", "trajectory", "start.x", "start.y", "goal.x", "goal.y"}) required(f, "problem", k);
   const int given = (low.array() == low.array()).count() + (high.array() == high.array()).count();

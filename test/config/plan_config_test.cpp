@@ -84,12 +84,23 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
     const std::string e = errorOf(path, {kv});
     EXPECT_NE(e.find(std::string(kv).substr(6, 11)), std::string::npos) << kv << ": " << e;
   }
-  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).problem.start_escape, 0.3);
-  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=0"}).problem.start_escape, 0.0);
-  EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"problem.start_escape=1"}).problem.start_escape, 1.0);
-  for (const char* v : {"-0.1", "1.5", "nan"}) {
-    const std::string e = errorOf(path, {std::string("problem.start_escape=") + v});
-    EXPECT_NE(e.find("start_escape"), std::string::npos) << v << ": " << e;
+  // The start's two moves: default, both ends of the range, and out of it.
+  struct Move {
+    const char* key;
+    double ProblemConfig::*field;
+    double fallback, top;
+    const char* over;
+  };
+  for (const Move& m : {Move{"start_escape", &ProblemConfig::start_escape, 0.3, 1.0, "1.5"},
+                        Move{"start_retrace", &ProblemConfig::start_retrace, 2.0, 10.0, "12"}}) {
+    const std::string set = std::string("problem.") + m.key + "=";
+    EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).problem.*m.field, m.fallback) << m.key;
+    EXPECT_DOUBLE_EQ(PlanConfig::read(path, {set + "0"}).problem.*m.field, 0.0) << m.key;
+    EXPECT_DOUBLE_EQ(PlanConfig::read(path, {set + std::to_string(m.top)}).problem.*m.field, m.top) << m.key;
+    for (const char* v : {"-0.1", m.over, "nan"}) {
+      const std::string e = errorOf(path, {set + v});
+      EXPECT_NE(e.find(m.key), std::string::npos) << set << v << ": " << e;
+    }
   }
 }
 

@@ -20,6 +20,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -187,6 +188,60 @@ TEST(TerrainProblem, AStartThatFailsTheChecksEscapesToTheNearestPointThatPasses)
     expectError(in, {"start_escape must lie in [0, 1] m"});
   }
   EXPECT_EQ(TerrainProblemInputs{}.start_escape, ProblemConfig{}.start_escape);  // perrt's default
+}
+
+// A start deep in the wall disc, where the drive ended (it came from the west, along
+// y = 2): no point within start_escape passes, so the start moves back along the drive to
+// the first point that passes, and the move is the drive's own; without the drive, beyond
+// start_retrace, or with a drive that ended elsewhere, it is the error it was.
+TEST(TerrainProblem, AStartWithNoPassingPointNearItRetracesTheDrive) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto in = inputsOn(test::wallTerrain());
+  in.start = {5.0, 2.0};  // the disc's centre: 0.3 m from its edge
+  in.goal = {9.0, 2.0};
+  in.start_escape = 0.2;
+  for (int i = 0; i <= 40; ++i) in.drive.emplace_back(3.0 + 0.05 * i, 2.0);  // ends at the start
+  const auto p = makeTerrainProblem(in);
+  ASSERT_TRUE(p.start_escape.has_value());
+  const ompl_layer::StartEscape& e = *p.start_escape;
+  EXPECT_EQ(e.from, in.start);
+  EXPECT_EQ(e.reason, "is on an obstacle");
+  ASSERT_FALSE(e.via.empty());
+  for (const Eigen::Vector2d& v : e.via) EXPECT_NE(std::find(in.drive.begin(), in.drive.end(), v), in.drive.end());
+  EXPECT_DOUBLE_EQ(e.to.y(), 2.0);
+  EXPECT_LT(e.to.x(), 4.7 + 1e-9) << "out of the disc (radius 0.3 at x = 5)";
+  EXPECT_NEAR(e.length(), 5.0 - e.to.x(), 1e-9);
+  EXPECT_LE(e.length(), in.start_retrace);
+  const ompl::base::State* s = p.pdef->getStartState(0);
+  EXPECT_EQ(ompl_layer::positionOf(s), e.to);
+  EXPECT_TRUE(p.si->isValid(s));
+  ompl::RNG::setSeed(1);
+  expectPERRTstarSolves(p);
+
+  auto shorter = in;  // the first passing point lies beyond a shorter retrace
+  shorter.start_retrace = e.length() - 0.01;
+  expectError(shorter, {"is on an obstacle, and no point within start_escape = 0.2 m of it or within start_retrace = ",
+                        " m back along the drive passes the checks"});
+  auto elsewhere = in;  // the drive ended 0.5 m away: not under the robot
+  for (Eigen::Vector2d& d : elsewhere.drive) d.y() += 0.5;
+  expectError(elsewhere, {"no point within start_escape = 0.2 m of it or within start_retrace"});
+  auto none = in;
+  none.start_retrace = 0.0;
+  expectError(none, {"is on an obstacle, and no point within start_escape = 0.2 m of it passes the checks"});
+  EXPECT_EQ(errorOf(none).find("start_retrace"), std::string::npos) << errorOf(none);
+  none.drive.clear();
+  none.start_retrace = 2.0;
+  EXPECT_EQ(errorOf(none).find("start_retrace"), std::string::npos) << errorOf(none);
+
+  for (const double r : {-0.1, 10.5, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    auto bad = in;
+    bad.start_retrace = r;
+    expectError(bad, {"start_retrace must lie in [0, 10] m"});
+  }
+  auto bad = in;
+  bad.drive[1].x() = std::nan("");
+  expectError(bad, {"drive position 1 (nan, 2) is not finite"});
+  EXPECT_EQ(TerrainProblemInputs{}.start_retrace, ProblemConfig{}.start_retrace);  // perrt's default
 }
 
 // The goal region after a run: its centre and rings 5 cm apart out to the threshold, each

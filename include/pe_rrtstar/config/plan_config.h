@@ -38,6 +38,10 @@ struct ProblemConfig {
   /// How far a start that fails the checks may be moved to one that passes, m, in [0, 1]
   /// (TerrainProblemInputs::start_escape, the same default); 0: none.
   double start_escape = 0.3;
+  /// How far back along the trajectory a start that fails the checks (with no passing point
+  /// within start_escape) may be moved, m, in [0, 10] (TerrainProblemInputs::start_retrace,
+  /// the same default); 0: none.
+  double start_retrace = 2.0;
   /// True: vertices read the terrain at their lattice node, as edge points do
   /// (TerrainProblemInputs::terrain_on_lattice); false: each is estimated where it is.
   bool terrain_lattice = false;

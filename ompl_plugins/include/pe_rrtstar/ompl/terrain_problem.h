@@ -8,6 +8,7 @@
 #include "pe_rrtstar/ompl/planner_factory.h"
 #include "pe_rrtstar/ompl/terrain_validity_checker.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
+#include "pe_rrtstar/trajectory/trajectory.h"
 
 #include <Eigen/Core>
 #include <ompl/base/ProblemDefinition.h>
@@ -18,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pe_rrtstar {
 struct Scene;
@@ -60,15 +62,32 @@ struct TerrainProblemInputs {
   /// default, 0.3 m, keeps it under the default body's padded footprint (0.6 × 0.6 m);
   /// ProblemConfig's default is equal (by test). 0: no escape; at most 1 m.
   double start_escape = 0.3;
+  /// The robot's previous positions, oldest first (input frame, metres): the drive that
+  /// brought it to the start. Empty: none known.
+  std::vector<Eigen::Vector2d> drive;
+  /// A start that fails the checks with no passing point within start_escape, where the
+  /// drive ends under the robot (its last position within half the body's length of the
+  /// start), is moved back along the drive, walked every 5 cm from the start, to the first
+  /// point that passes, at most start_retrace metres along: ground the robot has just
+  /// crossed, so the move needs no check (a drive that ended on a bush's rim, say).
+  /// ProblemConfig's default is equal (by test). 0: no retrace; at most 10 m.
+  double start_retrace = 2.0;
   /// Prefixes every error about the inputs (e.g. the configuration file naming them).
   std::string origin = "terrain problem";
 };
 
-/// A start moved off the ground the checks reject (TerrainProblemInputs::start_escape).
+/// A start moved off the ground the checks reject (TerrainProblemInputs::start_escape, or
+/// start_retrace back along the drive).
 struct StartEscape {
   Eigen::Vector2d from;  ///< The input start, metres.
-  Eigen::Vector2d to;    ///< The start of the problem definition, at most start_escape away.
+  Eigen::Vector2d to;    ///< The start of the problem definition.
   std::string reason;    ///< What `from` fails, e.g. "is on an obstacle".
+  /// The drive's positions the move passes between `from` and `to`, in the order driven
+  /// back (newest first); empty for the straight move within start_escape.
+  std::vector<Eigen::Vector2d> via;
+
+  /// The move's length from `from` through `via` to `to`, metres.
+  double length() const;
 };
 
 /// A problem ready for a planner: allocate one with `planner_context`, then
@@ -82,7 +101,8 @@ struct TerrainProblem {
   std::shared_ptr<TraversabilityObjective> objective;
   PlannerContext planner_context;  ///< Estimator, obstacles and PrevMap's map/body/resolution.
   /// Set when the input start failed the checks and pdef plans from a point near it; a
-  /// path for the robot is then the move from `from` to `to` and the planner's path.
+  /// path for the robot is then the move from `from` through `via` to `to` and the
+  /// planner's path.
   std::optional<StartEscape> start_escape;
 };
 
@@ -91,10 +111,12 @@ struct TerrainProblem {
 /// builds the problem definition.
 /// \throws InputError (message starting with `origin`) for a null estimator, a box without
 ///         area, a non-positive or non-finite threshold or motion resolution, a
-///         start_escape outside [0, 1] m, a start or goal outside the box, a goal with no
+///         start_escape outside [0, 1] m, start_retrace outside [0, 10] m, a drive position
+///         that is not finite, a start or goal outside the box, a goal with no
 ///         surface, on an obstacle or with τ >= 1, a goal that fails its checks with no
 ///         point of its region that passes (checkGoalRegion's points), or a start that
-///         fails its checks with no point within start_escape that passes (the last three
+///         fails its checks with no point within start_escape, nor back along the drive
+///         within start_retrace, that passes (the last three
 ///         with check_endpoint_terrain: a planner would silently find nothing);
 ///         installTerrainChecking's errors for invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
@@ -135,10 +157,13 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
 
 /// The inputs `perrt plan` uses on a generated scene's scene.cfg: the scene's box, start and
 /// goal, [problem]'s default goal threshold, [robot]'s default body (RobotConfig) with the
-/// estimator's h_crit, and the plane radius as the edge check step. `map` may be null
-/// (pro mode: no body check).
+/// estimator's h_crit, the plane radius as the edge check step and the scene's trajectory
+/// as the drive. `map` may be null (pro mode: no body check).
 TerrainProblemInputs sceneProblemInputs(const Scene& scene, std::shared_ptr<const TerrainEstimator> estimator,
                                         std::shared_ptr<const PointCloudMap> map,
                                         const EstimatorParameters& parameters);
+
+/// The (x, y) of each pose, in order: TerrainProblemInputs::drive from a trajectory.
+std::vector<Eigen::Vector2d> drivePositions(const std::vector<Pose>& trajectory);
 
 }  // namespace pe_rrtstar::ompl_layer
