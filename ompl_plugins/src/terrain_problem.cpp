@@ -148,13 +148,18 @@ std::optional<Eigen::Vector2d> nearestPassingPoint(const Eigen::Vector2d& centre
   return found;
 }
 
+// Whether the start may retrace the drive: a retrace allowed, and the drive's last position
+// under the robot at the start (within half the body's length).
+bool retraceApplies(const TerrainProblemInputs& in) {
+  return in.start_retrace > 0.0 && !in.drive.empty() && (in.drive.back() - in.start).norm() <= 0.5 * in.body.length;
+}
+
 // The first point that endpointProblem() passes on the way back along the drive from the
 // start (TerrainProblemInputs::start_retrace), walked every 5 cm or less of each segment;
-// none when the drive does not end under the robot or no point within reach passes.
+// none when retraceApplies() does not or no point within reach passes.
 std::optional<StartEscape> retracedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
                                          const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
-  if (!(in.start_retrace > 0.0) || in.drive.empty() || (in.drive.back() - in.start).norm() > 0.5 * in.body.length)
-    return std::nullopt;
+  if (!retraceApplies(in)) return std::nullopt;
   constexpr double kStep = 0.05;  // m
   StartEscape escape{in.start, in.start, "", {}};
   double walked = 0.0;
@@ -207,7 +212,7 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
   const std::string message = where + (terrain ? latticeNote(in.start, estimator) : "") + " " + problem;
   std::vector<std::string> tried;
   if (in.start_escape > 0.0) tried.push_back("within start_escape = " + formatShortest(in.start_escape) + " m of it");
-  if (in.start_retrace > 0.0 && !in.drive.empty())
+  if (retraceApplies(in))
     tried.push_back("within start_retrace = " + formatShortest(in.start_retrace) + " m back along the drive");
   if (tried.empty()) throw InputError(message);
   throw InputError(message + ", and no point " + (tried.size() == 2 ? tried[0] + " or " + tried[1] : tried[0]) +

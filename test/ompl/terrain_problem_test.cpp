@@ -222,9 +222,10 @@ TEST(TerrainProblem, AStartWithNoPassingPointNearItRetracesTheDrive) {
   shorter.start_retrace = e.length() - 0.01;
   expectError(shorter, {"is on an obstacle, and no point within start_escape = 0.2 m of it or within start_retrace = ",
                         " m back along the drive passes the checks"});
-  auto elsewhere = in;  // the drive ended 0.5 m away: not under the robot
+  auto elsewhere = in;  // the drive ended 0.5 m away: not under the robot, not retraced
   for (Eigen::Vector2d& d : elsewhere.drive) d.y() += 0.5;
-  expectError(elsewhere, {"no point within start_escape = 0.2 m of it or within start_retrace"});
+  expectError(elsewhere, {"is on an obstacle, and no point within start_escape = 0.2 m of it passes the checks"});
+  EXPECT_EQ(errorOf(elsewhere).find("start_retrace"), std::string::npos) << errorOf(elsewhere);
   auto none = in;
   none.start_retrace = 0.0;
   expectError(none, {"is on an obstacle, and no point within start_escape = 0.2 m of it passes the checks"});
