@@ -131,9 +131,12 @@ void forEachRingPoint(const Eigen::Vector2d& centre, double radius, double step,
   }
 }
 
+// The spacing of the points tried for a start and, at most, of a goal region's, metres.
+constexpr double kPointStep = 0.05;
+
 // The ring spacing of a goal region's points: 5 cm, or ten rings beyond a 0.5 m threshold
 // (about 350 points at most).
-double goalRingStep(double threshold) { return std::max(0.05, threshold / 10.0); }
+double goalRingStep(double threshold) { return std::max(kPointStep, threshold / 10.0); }
 
 // The nearest point within `radius` of `centre` that endpointProblem() passes, on rings
 // `step` apart (forEachRingPoint); none when no such point exists.
@@ -157,17 +160,17 @@ bool retraceApplies(const TerrainProblemInputs& in) {
 // The first point that endpointProblem() passes on the way back along the drive from the
 // start (TerrainProblemInputs::start_retrace), walked every 5 cm or less of each segment;
 // none when retraceApplies() does not or no point within reach passes.
-std::optional<StartEscape> retracedStart(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
-                                         const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
+std::optional<StartEscape> retracedStart(const TerrainProblemInputs& in, const std::string& reason,
+                                         const ompl::base::SpaceInformation& si, const TerrainEstimator& estimator,
+                                         const ObstacleSet& obstacles) {
   if (!retraceApplies(in)) return std::nullopt;
-  constexpr double kStep = 0.05;  // m
-  StartEscape escape{in.start, in.start, "", {}};
+  StartEscape escape{in.start, in.start, reason, {}};
   double walked = 0.0;
   Eigen::Vector2d from = in.start;
-  for (auto next = in.drive.rbegin(); next != in.drive.rend() && walked < in.start_retrace; ++next) {
+  for (auto next = in.drive.rbegin(); next != in.drive.rend(); ++next) {
     const double segment = (*next - from).norm();
     if (segment == 0.0) continue;  // a pose where the last one was (or the start itself)
-    const int steps = std::max(1, static_cast<int>(std::ceil(segment / kStep)));
+    const int steps = std::max(1, static_cast<int>(std::ceil(segment / kPointStep)));
     for (int k = 1; k <= steps; ++k) {
       const double along = segment * k / steps;
       if (walked + along > in.start_retrace) return std::nullopt;
@@ -196,17 +199,12 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
   const std::string problem = endpointProblem(in.start, si, estimator, obstacles);
   if (problem.empty()) return in.start;
   if (in.start_escape > 0.0) {
-    constexpr double kStep = 0.05;  // m
-    if (const auto to = nearestPassingPoint(in.start, in.start_escape, kStep, si, estimator, obstacles)) {
+    if (const auto to = nearestPassingPoint(in.start, in.start_escape, kPointStep, si, estimator, obstacles)) {
       escape = StartEscape{in.start, *to, problem, {}};
       return *to;
     }
   }
-  if (auto retraced = retracedStart(in, si, estimator, obstacles)) {
-    retraced->reason = problem;
-    escape = std::move(retraced);
-    return escape->to;
-  }
+  if ((escape = retracedStart(in, problem, si, estimator, obstacles))) return escape->to;
   if (!in.check_endpoint_terrain) return in.start;
   const bool terrain = !terrainProblem(in.start, estimator).empty();
   const std::string message = where + (terrain ? latticeNote(in.start, estimator) : "") + " " + problem;

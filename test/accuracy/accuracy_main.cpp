@@ -97,11 +97,14 @@ int main(int argc, char** argv) {
     row(preset.c_str(), "pro, ≤ 2 m", study::pool(pro_near));
     row(preset.c_str(), "pe on the lattice, ≤ 10 m", study::pool(pe_lattice_far));
     row(preset.c_str(), "pe at bush rims, ≤ 10 m", study::pool(pe_bush_rim));
-    const auto share = [&pe](std::size_t n) { return pe.points ? 100.0 * static_cast<double>(n) / static_cast<double>(pe.points) : 0.0; };
+    const auto percent = [](std::size_t n, std::size_t of) {
+      return of ? 100.0 * static_cast<double>(n) / static_cast<double>(of) : 0.0;
+    };
     char buf[320];
     std::snprintf(buf, sizeof buf, "| %s | %zu / %zu (%.1f%%) | %zu / %zu | %.1f µs | %zu (%.1f%%) | %zu (%.1f%%) |",
-                  preset.c_str(), trunk_f, trunk_q, trunk_q ? 100.0 * trunk_f / trunk_q : 0.0, grass_f, grass_q,
-                  pe.points ? 1e6 * seconds / pe.points : 0.0, ring, share(ring), gated, share(gated));
+                  preset.c_str(), trunk_f, trunk_q, percent(trunk_f, trunk_q), grass_f, grass_q,
+                  pe.points ? 1e6 * seconds / pe.points : 0.0, ring, percent(ring, pe.points), gated,
+                  percent(gated, pe.points));
     obstacle_rows.push_back(buf);
     vegetation_rows.push_back(vegetationRow(preset, "grass", study::pool(grass_height)));
     vegetation_rows.push_back(vegetationRow(preset, "bush", study::pool(bush_height)));
