@@ -86,6 +86,7 @@ const std::vector<Entry>& table() {
       real("inlier_threshold", "RANSAC inlier distance of the Surf-Plane, m", [](auto& p) -> auto& { return p.surf.inlier_threshold; }),
       real("refine_sigmas", "band of the Surf-Plane's final least-squares fit, in robust standard deviations of its points (0: the RANSAC band)", [](auto& p) -> auto& { return p.surf.refine_sigmas; }),
       real("tilt_radius_factor", "the Surf-Plane's tilt and density gradient (for tilt_trend) are fitted over this many plane radii (>= 1; 1: the plane's own disc)", [](auto& p) -> auto& { return p.surf.tilt_radius_factor; }),
+      real("coarse_map_tilt_radius", "on a map coarser than 2 cm the tilt disc is at least this times sqrt(map_resolution / 0.02 m), the tilt noise of this disc at 2 cm, m (0: off)", [](auto& p) -> auto& { return p.coarse_map_tilt_radius; }),
       real("floor_window", "points more than overhead_clearance above the lowest return within this distance are left out before the Surf-Plane fit, m (0: off)", [](auto& p) -> auto& { return p.surf.floor_window; }),
       count("min_points", "fewer map points in the disc: no Surf-Plane", [](auto& p) -> auto& { return p.surf.min_points; }),
       real("overhead_clearance", "points higher above the Surf-Plane are overhead (canopy), ignored, m", [](auto& p) -> auto& { return p.surf.overhead_clearance; }),
@@ -104,7 +105,7 @@ const std::vector<Entry>& table() {
       real("pose_variance_z", "variance of a pose's contact height, m^2", [](auto& p) -> auto& { return p.pose_variance_z; }),
       count("training_size", "poses in the GP training window (the last N)", [](auto& p) -> auto& { return p.training.capacity; }),
       real("training_spacing", "path length between training poses, m", [](auto& p) -> auto& { return p.training.spacing; }),
-      real("map_resolution", "map point spacing, m (pf mode's sparsity)", [](auto& p) -> auto& { return p.map_resolution; }),
+      real("map_resolution", "map point spacing, m (pf mode's sparsity, coarse_map_tilt_radius)", [](auto& p) -> auto& { return p.map_resolution; }),
       count("cache_capacity", "estimates cached per estimator (0: no cache)", [](auto& p) -> auto& { return p.cache_capacity; }),
       toggle("calibrate_angles", "1: scale the EP-Plane's angle variances by their error against the Pro-Plane along the trajectory; 0: kappa only",
              [](auto& p) -> auto& { return p.calibrate_angles; }),
@@ -158,6 +159,12 @@ void EstimatorParameters::set(const std::string& name, const std::string& value)
 
 std::string EstimatorParameters::get(const std::string& name) const { return find(name).get(*this); }
 
+double EstimatorParameters::minTiltRadius() const {
+  constexpr double kReferenceResolution = 0.02;  // the map the defaults were chosen on, m
+  if (!(map_resolution > kReferenceResolution)) return 0.0;
+  return coarse_map_tilt_radius * std::sqrt(map_resolution / kReferenceResolution);
+}
+
 std::vector<std::pair<std::string, std::string>> EstimatorParameters::describe() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const Entry& e : table()) out.emplace_back(e.name, e.description);
@@ -186,6 +193,8 @@ void EstimatorParameters::validate() const {
           "must lie in [0, pi/2] rad");
   require(ring_tilt_roughness >= 0.0 && std::isfinite(ring_tilt_roughness), "ring_tilt_roughness",
           ring_tilt_roughness, "must be finite and >= 0 m");
+  require(coarse_map_tilt_radius >= 0.0 && std::isfinite(coarse_map_tilt_radius), "coarse_map_tilt_radius",
+          coarse_map_tilt_radius, "must be finite and >= 0 m (0: off)");
   require(angle_gate >= 0.0 && std::isfinite(angle_gate), "angle_gate", angle_gate,
           "must be finite and >= 0 standard deviations (0: off)");
   require(support_floor_rank <= kMaxSupportFloorRank, "support_floor_rank", static_cast<double>(support_floor_rank),

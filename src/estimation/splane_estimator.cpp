@@ -40,6 +40,7 @@ SPlaneEstimator::SPlaneEstimator(std::shared_ptr<const PointCloudMap> map, const
                                  const EstimatorParameters& parameters)
     : map_(std::move(map)), params_(parameters), workspaces_(std::make_unique<WorkspacePool<SurfPlaneWorkspace>>()) {
   params_.validate();
+  params_.surf.min_tilt_radius = params_.minTiltRadius();  // every reader of the tilt disc sees it
   if (!map_ && params_.mode != EstimatorMode::kPro)
     throw InputError(std::string("estimator: mode '") + estimatorModeName(params_.mode) + "' needs a map");
   if (trajectory.empty()) throw InputError("estimator: the trajectory has no pose");

@@ -463,6 +463,8 @@ void SurfPlaneOptions::validate() const {
     invalid("refine_sigmas", refine_sigmas, "must be finite and >= 0");
   if (!(tilt_radius_factor >= 1.0) || !std::isfinite(tilt_radius_factor))
     invalid("tilt_radius_factor", tilt_radius_factor, "must be finite and >= 1");
+  if (!(min_tilt_radius >= 0.0) || !std::isfinite(min_tilt_radius))
+    invalid("min_tilt_radius", min_tilt_radius, "must be finite and >= 0 m (0: none)");
   if (!(rigid_height > 0.0)) invalid("rigid_height", rigid_height, "must be > 0 m (infinity: off)");
   if (!(floor_window >= 0.0) || !std::isfinite(floor_window))
     invalid("floor_window", floor_window, "must be finite and >= 0 m (0: off)");

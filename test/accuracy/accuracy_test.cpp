@@ -181,6 +181,30 @@ TEST_P(AccuracyOnPreset, AngleGateReadsTheGroundBesideTheDrive) {
   }
 }
 
+// coarse_map_tilt_radius (on by default) against the truth on a 16 m scene at 5 cm, where
+// the default tilt disc spans 4.5 cells and follows each patch of taller grass: within 10 m
+// of the drive a smaller angle error (roll and pitch squared errors summed). The tail is
+// printed, not asserted: seed 1's normals more than 10 deg off fall 120 -> 9 (hillside) and
+// 87 -> 23 (park), while garden's, mostly bush rims on a bank, stay (15 -> 16). The points
+// are the same in both (the rim band, the tilt disc's radius, is not compared).
+TEST_P(AccuracyOnPreset, ACoarseMapsWiderTiltDiscReadsTheGround) {
+  SceneOptions coarse;
+  coarse.size_x = coarse.size_y = 16.0;
+  coarse.resolution = 0.05;
+  EstimatorParameters off;
+  off.coarse_map_tilt_radius = 0.0;
+  const SceneAccuracy on = runScene(GetParam(), 1, EstimatorParameters{}, coarse),
+                      without = runScene(GetParam(), 1, off, coarse);
+  ASSERT_EQ(on.pe_far.points, without.pe_far.points);
+  const ModeErrors &with = on.pe_far, &plain = without.pe_far;
+  std::cout << "  " << GetParam() << ", 16 m at 5 cm, within 10 m: normals > 10 deg off " << with.tilted << " of "
+            << with.points << " (without the floor " << plain.tilted << "); roll / pitch RMSE "
+            << degrees(with.rmse_roll) << " / " << degrees(with.rmse_pitch) << " deg (without "
+            << degrees(plain.rmse_roll) << " / " << degrees(plain.rmse_pitch) << ")\n";
+  const auto sq = [](double v) { return v * v; };
+  EXPECT_LT(sq(with.rmse_roll) + sq(with.rmse_pitch), sq(plain.rmse_roll) + sq(plain.rmse_pitch));
+}
+
 INSTANTIATE_TEST_SUITE_P(Presets, AccuracyOnPreset, ::testing::Values("hillside", "garden", "park"));
 
 }  // namespace

@@ -114,7 +114,9 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
                                     {"ring_tilt_roughness", "inf"},
                                     {"angle_gate", "-1"},
                                     {"angle_gate", "inf"},
-                                    {"angle_gate", "nan"}}) {
+                                    {"angle_gate", "nan"},
+                                    {"coarse_map_tilt_radius", "-0.2"},
+                                    {"coarse_map_tilt_radius", "inf"}}) {
     p = {};
     p.set(name, value);
     try {
@@ -124,6 +126,31 @@ TEST(EstimatorParameters, ValidateRejectsOutOfRangeValues) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   }
+}
+
+// The tilt disc's floor: none on a map no coarser than 2 cm (the factor alone sets the
+// disc there, as before the floor), then the radius of equal tilt noise, which grows as the
+// square root of the cell; 0 turns it off. The Surf-Plane options take the wider of the two.
+TEST(EstimatorParameters, TheTiltDiscWidensOnACoarseMapOnly) {
+  EstimatorParameters p;
+  EXPECT_EQ(p.minTiltRadius(), 0.0);  // 2 cm, the default
+  p.map_resolution = 0.01;
+  EXPECT_EQ(p.minTiltRadius(), 0.0);
+  p.map_resolution = 0.05;
+  EXPECT_NEAR(p.minTiltRadius(), 0.225 * std::sqrt(2.5), 1e-12);  // 0.356 m: 7.1 cells
+  p.map_resolution = 0.08;
+  EXPECT_NEAR(p.minTiltRadius(), 0.45, 1e-12);  // four times the cell, twice the radius
+  p.set("coarse_map_tilt_radius", "0.3");
+  EXPECT_NEAR(p.minTiltRadius(), 0.6, 1e-12);
+  p.set("coarse_map_tilt_radius", "0");
+  EXPECT_EQ(p.minTiltRadius(), 0.0);
+
+  SurfPlaneOptions surf;
+  EXPECT_DOUBLE_EQ(surf.tiltRadius(), 1.5 * 0.15);
+  surf.min_tilt_radius = 0.4;
+  EXPECT_DOUBLE_EQ(surf.tiltRadius(), 0.4);
+  surf.min_tilt_radius = 0.1;  // narrower than the factor's disc: no effect
+  EXPECT_DOUBLE_EQ(surf.tiltRadius(), 1.5 * 0.15);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <thread>
 
 namespace pe_rrtstar {
@@ -241,6 +242,48 @@ TEST(SPlaneEstimatorSlope, TheRingKeepsASteepSlopeAndLeavesASmoothOne) {
       EXPECT_FALSE(u.tilt_from_ring);
     }
   }
+}
+
+// coarse_map_tilt_radius: on a 5 cm map the tilt disc widens from 0.225 m to 0.356 m, where
+// a least-squares tilt's noise (the cell over the radius squared) is the default disc's on
+// a 2 cm map; on a 2 cm map the disc stays the factor's. On a 10 deg plane with 3 cm of
+// scatter per return, 5 cm apart (pf: the Surf-Plane as it is), the tilt error's RMS over
+// 121 points falls about as the radius squared (0.225² / 0.356² = 0.40); the height, fitted
+// over the plane radius, does not move.
+TEST(SPlaneEstimatorSlope, ACoarseMapWidensTheTiltDisc) {
+  const double slope = radians(10.0), cell = 0.05;
+  const auto map = std::make_shared<const PointCloudMap>(
+      PointCloudMap::fromPoints(test::tiltedPlane(0.0, 0.0, 2.0, cell, 0.0, std::tan(slope), 0.0, 0.03)));
+  EstimatorParameters coarse = parameters(EstimatorMode::kPf);
+  coarse.map_resolution = coarse.surf.inlier_threshold = cell;  // as `perrt scene` writes them
+  EstimatorParameters narrow = coarse;
+  narrow.coarse_map_tilt_radius = 0.0;
+  const SPlaneEstimator wide(map, contourDrive(slope), coarse), plain(map, contourDrive(slope), narrow),
+      fine(map, contourDrive(slope), parameters(EstimatorMode::kPf));
+  EXPECT_NEAR(wide.parameters().surf.tiltRadius(), 0.225 * std::sqrt(cell / 0.02), 1e-12);
+  EXPECT_DOUBLE_EQ(plain.parameters().surf.tiltRadius(), 1.5 * 0.15);
+  EXPECT_DOUBLE_EQ(fine.parameters().surf.tiltRadius(), 1.5 * 0.15);
+  double tilt_wide = 0.0, tilt_plain = 0.0, z_wide = 0.0, z_plain = 0.0;
+  int n = 0;
+  for (int i = -5; i <= 5; ++i) {
+    for (int j = -5; j <= 5; ++j) {
+      const double x = 0.1 * i + 0.013, y = 0.1 * j + 0.007;  // off the grid's rows
+      const TerrainEstimate w = wide.estimate(x, y), u = plain.estimate(x, y);
+      ASSERT_TRUE(w.has_surface && u.has_surface);
+      const auto sq = [](double v) { return v * v; };
+      tilt_wide += sq(w.support.roll) + sq(w.support.pitch + slope);
+      tilt_plain += sq(u.support.roll) + sq(u.support.pitch + slope);
+      z_wide += sq(w.support.z - std::tan(slope) * x);
+      z_plain += sq(u.support.z - std::tan(slope) * x);
+      ++n;
+    }
+  }
+  const double ratio = std::sqrt(tilt_wide / tilt_plain);
+  std::cout << "  tilt error RMS " << degrees(std::sqrt(tilt_wide / n)) << " deg (without the floor "
+            << degrees(std::sqrt(tilt_plain / n)) << "), ratio " << ratio << "\n";
+  EXPECT_LT(ratio, 0.55);
+  EXPECT_GT(ratio, 0.25);
+  EXPECT_NEAR(std::sqrt(z_wide / n), std::sqrt(z_plain / n), 0.002);
 }
 
 // Level ground for x < 1, a bank rising at `bank` beyond it, smooth (1 cm of scatter).

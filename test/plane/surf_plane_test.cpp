@@ -189,6 +189,11 @@ TEST(SurfPlane, InvalidOptionsAreRejectedByName) {
   o.tilt_radius_factor = NAN;
   expectInvalid(o, "tilt_radius_factor");
   o = {};
+  o.min_tilt_radius = -0.1;
+  expectInvalid(o, "min_tilt_radius");
+  o.min_tilt_radius = INFINITY;
+  expectInvalid(o, "min_tilt_radius");
+  o = {};
   o.rigid_height = 0.0;
   expectInvalid(o, "rigid_height");
   o.rigid_height = NAN;

@@ -82,10 +82,19 @@ struct EstimatorParameters {
   /// predicts its level ground 1–2 m up the bank with σ of about 1° (docs/accuracy.md).
   /// 0 turns it off.
   double angle_gate = 3.0;
+  /// pe, pf: on a map coarser than 2 cm (map_resolution above 0.02 m), the Surf-Plane's
+  /// tilt disc is at least coarse_map_tilt_radius × sqrt(map_resolution / 0.02 m) wide
+  /// (SurfPlaneOptions::min_tilt_radius): a least-squares tilt's noise grows as the cell
+  /// over the disc's radius squared, so that radius gives the tilt on the coarser map the
+  /// noise of a disc of coarse_map_tilt_radius on a 2 cm map (the default's, 1.5 × 0.15 m).
+  /// On 5 cm maps the default disc spans 4.5 cells and its tilt follows each patch of taller
+  /// grass: 3.6–4.2% of normals more than 10° off against 0.1–1.2% at 2 cm (docs/accuracy.md).
+  /// Metres; 0 turns it off.
+  double coarse_map_tilt_radius = 0.225;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.
-  /// pf mode: map resolution, m; the fraction of the disc's expected points that is missing
-  /// is its sparsity term.
+  /// Map resolution (point spacing), m: pf mode's sparsity term (the fraction of the disc's
+  /// expected points that is missing), and the tilt disc's floor (coarse_map_tilt_radius).
   double map_resolution = 0.02;
   std::size_t cache_capacity = 1u << 17;  ///< Estimates kept per estimator (about 0.4 KiB each); 0 disables the cache.
 
@@ -96,6 +105,10 @@ struct EstimatorParameters {
 
   /// The value of `name` as text (round-trips through set()). \throws InputError if unknown.
   std::string get(const std::string& name) const;
+
+  /// The tilt disc's floor for this map_resolution (coarse_map_tilt_radius), metres; 0 on
+  /// maps no coarser than 2 cm, where tilt_radius_factor alone sets the disc.
+  double minTiltRadius() const;
 
   /// Every settable name, in a stable order, with a one-line description each.
   static std::vector<std::pair<std::string, std::string>> describe();

@@ -48,6 +48,8 @@ class SPlaneEstimator : public TerrainEstimator {
   /// Offers further poses (time order), refits both GPs and clears the cache.
   void updateTrajectory(const std::vector<Pose>& poses);
 
+  /// The parameters given, with SurfPlaneOptions::min_tilt_radius set from the map's
+  /// resolution (EstimatorParameters::minTiltRadius()).
   const EstimatorParameters& parameters() const { return params_; }
   const Proprioception& proprioception() const { return *pro_; }
   /// The vegetation-depth model; only in pe mode.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -42,6 +43,10 @@ struct SurfPlaneOptions {
   /// about as (disc radius)⁻², while the ground's slope and the vegetation's height change
   /// over metres. fitSurfPlane() uses the points it is given for both.
   double tilt_radius_factor = 1.5;
+  /// The tilt's disc is never narrower than this, metres (0: tilt_radius_factor alone).
+  /// SPlaneEstimator sets it from the map's resolution, whatever it is given
+  /// (EstimatorParameters::coarse_map_tilt_radius).
+  double min_tilt_radius = 0.0;
   /// A column of density_gradient's grid (inlier_threshold wide) holding a point more than
   /// this above the plane, and not overhead, is rigid structure (a trunk's or a rock's
   /// side) and is left out of density_gradient with its area, metres; infinity keeps every
@@ -63,8 +68,11 @@ struct SurfPlaneOptions {
   double floor_window = 0.5;
   std::uint64_t seed = 0;          ///< Base seed; each query mixes its location into it.
 
-  /// Radius of the disc the tilt is fitted over, metres: max(1, tilt_radius_factor) × radius.
-  double tiltRadius() const { return (tilt_radius_factor > 1.0 ? tilt_radius_factor : 1.0) * radius; }
+  /// Radius of the disc the tilt is fitted over, metres: max(1, tilt_radius_factor) × radius,
+  /// or min_tilt_radius if that is wider.
+  double tiltRadius() const {
+    return std::max((tilt_radius_factor > 1.0 ? tilt_radius_factor : 1.0) * radius, min_tilt_radius);
+  }
 
   /// \throws InputError naming the first invalid field and its value.
   void validate() const;
