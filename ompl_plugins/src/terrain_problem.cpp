@@ -217,22 +217,23 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
                    " passes the checks");
 }
 
-// The goal must have terrain to stand on, and some point of its region must pass what a
-// path's end must: the goal itself may fail (the padded body over a bush's edge) while a
-// path ends beside it.
+// Some point of the goal's region must pass what a path's end must. The goal itself may
+// fail, its terrain as well as its body check (the padded body over a bush's edge, its disc
+// taking in enough of the bush to read as an obstacle), while a path ends beside it: any
+// state within the threshold solves.
 void checkGoal(const TerrainProblemInputs& in, const ompl::base::SpaceInformation& si,
                const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   const std::string where = in.origin + ": the goal " + point(in.goal);
   checkInBounds(where, in.goal, in);
   if (!in.check_endpoint_terrain) return;
-  const std::string terrain = terrainProblem(in.goal, estimator);
-  if (!terrain.empty()) throw InputError(where + latticeNote(in.goal, estimator) + " " + terrain);
   const std::string problem = endpointProblem(in.goal, si, estimator, obstacles);
   if (problem.empty() ||
       nearestPassingPoint(in.goal, in.threshold, goalRingStep(in.threshold), si, estimator, obstacles))
     return;
-  throw InputError(where + " " + problem + ", and no point tried within the goal threshold (" +
-                   formatShortest(in.threshold) + " m) of it passes the checks: no path can end there");
+  const bool terrain = !terrainProblem(in.goal, estimator).empty();
+  throw InputError(where + (terrain ? latticeNote(in.goal, estimator) : "") + " " + problem +
+                   ", and no point tried within the goal threshold (" + formatShortest(in.threshold) +
+                   " m) of it passes the checks: no path can end there");
 }
 
 ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in, const Eigen::Vector2d& from,

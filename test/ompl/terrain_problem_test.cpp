@@ -359,6 +359,27 @@ TEST(TerrainProblem, AGoalRegionWithNoPointThatPassesIsAnError) {
   }
 }
 
+// A goal whose own disc reads as an obstacle (inside the wall's last disc, 0.25 m from its
+// centre) while its region reaches open ground beyond the disc: any state within the
+// threshold solves, so it is no input error; the region check names what the goal fails,
+// and PE-RRT* ends its path on a point of the region that passes.
+TEST(TerrainProblem, AGoalOnAnObstacleWithAnOpenRegionIsPlannedTo) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto in = inputsOn(test::wallTerrain());
+  in.goal = {5.0, 4.25};
+  ASSERT_TRUE(in.estimator->estimate(in.goal.x(), in.goal.y()).obstacle);
+  const auto p = makeTerrainProblem(in);
+  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(region.goal_problem, "is on an obstacle");
+  EXPECT_GT(region.passing, 0u);
+  ompl::RNG::setSeed(1);
+  expectPERRTstarSolves(p);
+  const auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  const ompl::base::State* end = path->getState(path->getStateCount() - 1);
+  EXPECT_LE((ompl_layer::positionOf(end) - in.goal).norm(), in.threshold + 1e-9);
+  EXPECT_TRUE(p.si->isValid(end));
+}
+
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
   const auto terrain = test::wallTerrain();
   auto in = inputsOn(terrain);
@@ -386,10 +407,12 @@ TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
   expectError(in, {"the planning bounds (0, 0) – (0, 0) have no area"});
 
   in = inputsOn(terrain);
-  in.goal = {5.0, 2.0};  // inside a disc of the wall
-  expectError(in, {"the goal (5, 2) is on an obstacle"});
+  in.goal = {5.0, 2.0};  // inside a disc of the wall, the whole region too
+  in.threshold = 0.1;
+  expectError(in, {"the goal (5, 2) is on an obstacle, and no point tried within the goal threshold (0.1 m) of it "
+                   "passes the checks"});
   in.terrain_on_lattice = true;
-  expectError(in, {"the goal (5, 2) (read at its terrain lattice node (", ")) is on an obstacle"});
+  expectError(in, {"the goal (5, 2) (read at its terrain lattice node (", ")) is on an obstacle, and no point"});
   in.check_endpoint_terrain = false;  // left to the planner
   EXPECT_EQ(errorOf(in), "");
 

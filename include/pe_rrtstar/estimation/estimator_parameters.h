@@ -87,9 +87,9 @@ struct EstimatorParameters {
   /// (SurfPlaneOptions::min_tilt_radius): a least-squares tilt's noise grows as the cell
   /// over the disc's radius squared, so that radius gives the tilt on the coarser map the
   /// noise of a disc of coarse_map_tilt_radius on a 2 cm map (the default's, 1.5 × 0.15 m).
-  /// On 5 cm maps the default disc spans 4.5 cells and its tilt follows each patch of taller
-  /// grass: 3.6–4.2% of normals more than 10° off against 0.1–1.2% at 2 cm (docs/accuracy.md).
-  /// Metres; 0 turns it off.
+  /// On 5 cm maps the default disc spans 4.5 cells and its tilt follows the edges of grass
+  /// patches: 0.8–6.7% of normals more than 10° off against 0.1–0.3% at 2 cm, 0.4–1.4% with
+  /// this floor (docs/accuracy.md). Metres; 0 turns it off.
   double coarse_map_tilt_radius = 0.225;
   TrainingWindowOptions training;     ///< training_size, training_spacing.
   GpFitOptions gp;                    ///< Hyperparameter fits of both GPs.

@@ -42,9 +42,9 @@ struct TerrainProblemInputs {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double threshold = 0.3;  ///< Goal radius: a state this close to `goal` solves.
-  /// True: a start or goal with no surface, on an obstacle or with τ >= 1, or one that fails
-  /// the checks with no passing point near it (within start_escape, or within the goal
-  /// threshold), is an InputError.
+  /// True: a start or goal that fails the checks (its terrain: no surface, an obstacle,
+  /// τ >= 1; the body; its lattice cell) with no passing point near it (within start_escape
+  /// or back along the drive, or within the goal threshold) is an InputError.
   /// False leaves it to the planner, which then finds nothing: for comparing baselines
   /// whose view of the terrain may reject an endpoint (a failed run, not bad input).
   bool check_endpoint_terrain = true;
@@ -112,12 +112,12 @@ struct TerrainProblem {
 /// \throws InputError (message starting with `origin`) for a null estimator, a box without
 ///         area, a non-positive or non-finite threshold or motion resolution, a
 ///         start_escape outside [0, 1] m, start_retrace outside [0, 10] m, a drive position
-///         that is not finite, a start or goal outside the box, a goal with no
-///         surface, on an obstacle or with τ >= 1, a goal that fails its checks with no
-///         point of its region that passes (checkGoalRegion's points), or a start that
-///         fails its checks with no point within start_escape, nor back along the drive
-///         within start_retrace, that passes (the last three
-///         with check_endpoint_terrain: a planner would silently find nothing);
+///         that is not finite, a start or goal outside the box, a goal that fails its
+///         checks (terrain: no surface, an obstacle, τ >= 1; or the body, or its lattice
+///         cell) with no point of its region that passes (checkGoalRegion's points), or a
+///         start that fails them with no point within start_escape, nor back along the
+///         drive within start_retrace, that passes (the last two with
+///         check_endpoint_terrain: a planner would silently find nothing);
 ///         installTerrainChecking's errors for invalid body options.
 TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
 
