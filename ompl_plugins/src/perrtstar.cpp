@@ -145,6 +145,7 @@ void PERRTstar::setup() {
   ompl::geometric::InformedRRTstar::setup();
   traversability_ = std::dynamic_pointer_cast<const TraversabilityObjective>(opt_);
   supports_.clear();
+  end_only_.clear();
   const auto checker = std::dynamic_pointer_cast<const TerrainValidityChecker>(si_->getStateValidityChecker());
   if (!obstacles_) obstacles_ = checker ? checker->obstacles() : std::make_shared<ObstacleSet>(inflation_radius_);
   obstacles_->setInflationRadius(inflation_radius_);
@@ -165,6 +166,7 @@ void PERRTstar::clear() {
   pruned_nodes_ = 0;
   best_path_.clear();
   supports_.clear();
+  end_only_.clear();
 }
 
 bool PERRTstar::isStartMotion(const Motion* m) const {
@@ -224,7 +226,7 @@ bool PERRTstar::sample(ompl::base::State* state, ompl::base::GoalSampleableRegio
 bool PERRTstar::goalSampleClosed(const ompl::base::State* state, const ompl::base::GoalRegion& goal) const {
   // A zero-length motion checks the state's own lattice cell, which every motion into it
   // crosses last.
-  return goal.getThreshold() > 0.0 && (!si_->isValid(state) || !si_->checkMotion(state, state));
+  return goal.getThreshold() > 0.0 && (!validAsAnEnd(*si_, state) || !si_->checkMotion(state, state));
 }
 
 const std::vector<Eigen::Vector2d>& PERRTstar::bestPath() {
@@ -326,7 +328,10 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
   }
   if (obstacles_->inInflation(p.x(), p.y())) return;  // InflationCheck
   if (!(e.traversability < 1.0)) return;               // TraEvaluation
-  if (!si_->isValid(candidate)) return;                // body and the checker's own rules
+  // The body and the checker's own rules, at every heading; in the goal region the
+  // motion's end check at its arrival heading suffices (an end-only motion).
+  const bool turns_here = si_->isValid(candidate);
+  if (!turns_here && !pdef_->getGoal()->isSatisfied(candidate)) return;
   Motion* parent = chooseParent(candidate, nearest, scratch);
   if (parent == nullptr) return;
 
@@ -339,7 +344,10 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
   motion->cost = opt_->combineCosts(parent->cost, motion->incCost);
   nn_->add(motion);
   parent->children.push_back(motion);
-  rewire(motion, scratch.neighbours);
+  if (turns_here)
+    rewire(motion, scratch.neighbours);
+  else
+    end_only_.insert(motion);
   if (pdef_->getGoal()->isSatisfied(motion->state)) {
     motion->inGoal = true;
     goalMotions_.push_back(motion);
@@ -360,8 +368,11 @@ PERRTstar::Motion* PERRTstar::chooseParent(const ompl::base::State* candidate, M
   // cost, hence the first exact cost on top is the least of those not yet tried.
   auto& heap = scratch.candidates;
   heap.clear();
-  for (std::size_t i = 0; i < nbh.size(); ++i)
+  const bool any_end_only = !end_only_.empty();  // most trees hold none: no look-up then
+  for (std::size_t i = 0; i < nbh.size(); ++i) {
+    if (any_end_only && end_only_.count(nbh[i]) != 0) continue;  // no parent (rewire() may still move it)
     heap.push_back({opt_->combineCosts(nbh[i]->cost, opt_->motionCostHeuristic(nbh[i]->state, candidate)), i, false});
+  }
   const auto after = [this](const Scratch::Candidate& a, const Scratch::Candidate& b) {
     if (opt_->isCostBetterThan(b.cost, a.cost)) return true;
     return !opt_->isCostBetterThan(a.cost, b.cost) && a.index > b.index;
@@ -515,6 +526,7 @@ std::size_t PERRTstar::purnBranch(const Eigen::Vector2d& centre) {
   const MotionDeleter deleter{si_.get()};
   for (Motion* m : dead) {
     supports_.erase(m);
+    end_only_.erase(m);
     deleter(m);
   }
   return dead.size();

@@ -93,13 +93,19 @@ std::string terrainProblem(const Eigen::Vector2d& p, const TerrainEstimator& est
   return "";
 }
 
+// A path's two ends: the robot leaves a start at any heading, so the body must be free at
+// every one there (the state check); it arrives at a goal at one heading and stops, so
+// one will do (validAsAnEnd), as PERRTstar's end-only goal motions ask.
+enum class Endpoint { kStart, kGoal };
+
 // What keeps a path from starting or ending at `p` ("" if nothing): its terrain, the
-// inflation disc of an obstacle found so far (none before planning), the state check and
-// the motion check of the state's own lattice cell, which every motion out of it crosses
-// first (a zero-length motion checks just that cell: its node's terrain and the rises
-// beside it). The state check also rejects a point outside the bounds; for the input start
-// plannedStart() has ruled that out, so there it fails only on the body.
-std::string endpointProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInformation& si,
+// inflation disc of an obstacle found so far (none before planning), the state check
+// (for a goal, at one heading at least) and the motion check of the state's own lattice
+// cell, which every motion out of it crosses first (a zero-length motion checks just that
+// cell: its node's terrain and the rises beside it). The state check also rejects a point
+// outside the bounds; for the input start plannedStart() has ruled that out, so there it
+// fails only on the body.
+std::string endpointProblem(const Eigen::Vector2d& p, Endpoint end, const ompl::base::SpaceInformation& si,
                             const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   std::string terrain = terrainProblem(p, estimator);
   if (!terrain.empty()) return terrain;
@@ -109,7 +115,10 @@ std::string endpointProblem(const Eigen::Vector2d& p, const ompl::base::SpaceInf
   ompl::base::ScopedState<> s(si.getStateSpace());
   s[0] = p.x();
   s[1] = p.y();
-  if (!si.isValid(s.get())) return "fails the state check (the robot body meets a rigid map point at some heading)";
+  if (end == Endpoint::kStart && !si.isValid(s.get()))
+    return "fails the state check (the robot body meets a rigid map point at some heading)";
+  if (end == Endpoint::kGoal && !validAsAnEnd(si, s.get()))
+    return "fails the state check (the robot body meets a rigid map point at every heading)";
   if (!si.checkMotion(s.get(), s.get())) return "fails the motion check of its own terrain lattice cell";
   return "";
 }
@@ -141,11 +150,11 @@ double goalRingStep(double threshold) { return std::max(kPointStep, threshold / 
 // The nearest point within `radius` of `centre` that endpointProblem() passes, on rings
 // `step` apart (forEachRingPoint); none when no such point exists.
 std::optional<Eigen::Vector2d> nearestPassingPoint(const Eigen::Vector2d& centre, double radius, double step,
-                                                   const ompl::base::SpaceInformation& si,
+                                                   Endpoint end, const ompl::base::SpaceInformation& si,
                                                    const TerrainEstimator& estimator, const ObstacleSet& obstacles) {
   std::optional<Eigen::Vector2d> found;
   forEachRingPoint(centre, radius, step, [&](const Eigen::Vector2d& p) {
-    if (endpointProblem(p, si, estimator, obstacles).empty()) found = p;
+    if (endpointProblem(p, end, si, estimator, obstacles).empty()) found = p;
     return found.has_value();
   });
   return found;
@@ -175,7 +184,7 @@ std::optional<StartEscape> retracedStart(const TerrainProblemInputs& in, const s
       const double along = segment * k / steps;
       if (walked + along > in.start_retrace) return std::nullopt;
       const Eigen::Vector2d p = from + (*next - from) * (static_cast<double>(k) / steps);
-      if (endpointProblem(p, si, estimator, obstacles).empty()) {
+      if (endpointProblem(p, Endpoint::kStart, si, estimator, obstacles).empty()) {
         escape.to = p;
         return escape;
       }
@@ -196,10 +205,11 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
                              std::optional<StartEscape>& escape) {
   const std::string where = in.origin + ": the start " + point(in.start);
   checkInBounds(where, in.start, in);
-  const std::string problem = endpointProblem(in.start, si, estimator, obstacles);
+  const std::string problem = endpointProblem(in.start, Endpoint::kStart, si, estimator, obstacles);
   if (problem.empty()) return in.start;
   if (in.start_escape > 0.0) {
-    if (const auto to = nearestPassingPoint(in.start, in.start_escape, kPointStep, si, estimator, obstacles)) {
+    if (const auto to =
+            nearestPassingPoint(in.start, in.start_escape, kPointStep, Endpoint::kStart, si, estimator, obstacles)) {
       escape = StartEscape{in.start, *to, problem, {}};
       return *to;
     }
@@ -226,9 +236,9 @@ void checkGoal(const TerrainProblemInputs& in, const ompl::base::SpaceInformatio
   const std::string where = in.origin + ": the goal " + point(in.goal);
   checkInBounds(where, in.goal, in);
   if (!in.check_endpoint_terrain) return;
-  const std::string problem = endpointProblem(in.goal, si, estimator, obstacles);
+  const std::string problem = endpointProblem(in.goal, Endpoint::kGoal, si, estimator, obstacles);
   if (problem.empty() ||
-      nearestPassingPoint(in.goal, in.threshold, goalRingStep(in.threshold), si, estimator, obstacles))
+      nearestPassingPoint(in.goal, in.threshold, goalRingStep(in.threshold), Endpoint::kGoal, si, estimator, obstacles))
     return;
   const bool terrain = !terrainProblem(in.goal, estimator).empty();
   throw InputError(where + (terrain ? latticeNote(in.goal, estimator) : "") + " " + problem +
@@ -296,7 +306,7 @@ GoalRegionCheck checkGoalRegion(const ompl::base::ProblemDefinition& pdef) {
   const Eigen::Vector2d centre = positionOf(goal->getState());
   GoalRegionCheck check;
   const auto tally = [&](const Eigen::Vector2d& p) {
-    std::string problem = endpointProblem(p, *si, *checker->estimator(), *checker->obstacles());
+    std::string problem = endpointProblem(p, Endpoint::kGoal, *si, *checker->estimator(), *checker->obstacles());
     ++check.points;
     check.passing += problem.empty() ? 1 : 0;
     return problem;

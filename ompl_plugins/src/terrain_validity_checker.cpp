@@ -119,6 +119,15 @@ bool TerrainValidityChecker::isValid(const ompl::base::State* state, double yaw)
   return checkState(state, &yaw, 1);
 }
 
+bool TerrainValidityChecker::isValidAtSomeHeading(const ompl::base::State* state) const {
+  return std::any_of(all_yaws_.begin(), all_yaws_.end(), [&](double yaw) { return checkState(state, &yaw, 1); });
+}
+
+bool validAsAnEnd(const ompl::base::SpaceInformation& si, const ompl::base::State* state) {
+  const auto* terrain = dynamic_cast<const TerrainValidityChecker*>(si.getStateValidityChecker().get());
+  return terrain ? terrain->isValidAtSomeHeading(state) : si.isValid(state);
+}
+
 bool TerrainValidityChecker::isValidAlongMotion(const ompl::base::State* state, double yaw,
                                                 const Eigen::Vector2d& terrain_at, bool check_body,
                                                 double reach) const {

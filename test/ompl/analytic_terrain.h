@@ -3,6 +3,7 @@
 // unit tests: a tilted plane with circular obstacles and a rectangular grass patch.
 
 #include "pe_rrtstar/estimation/terrain_estimate.h"
+#include "pe_rrtstar/map/point_cloud_map.h"
 #include "pe_rrtstar/ompl/obstacle_set.h"
 #include "pe_rrtstar/ompl/terrain_setup.h"
 #include "pe_rrtstar/ompl/traversability_objective.h"
@@ -17,6 +18,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace pe_rrtstar::test {
@@ -72,9 +74,41 @@ inline std::shared_ptr<AnalyticTerrain> wallTerrain() {
   return t;
 }
 
+/// A flat 10 m × 4 m terrain and its map (points 5 cm apart) with a dead-end corridor 0.75 m
+/// wide along y = 2 between walls of rigid points (columns 0.35 m tall: above h_crit, below
+/// the body's top), from x = 6 to its end wall at x = 9, and `goal` inside it. The padded
+/// body (0.8 × 0.6 m; no flanks, no steps) fits along the corridor but cannot turn in it.
+struct DeadEndCorridor {
+  std::shared_ptr<AnalyticTerrain> terrain = std::make_shared<AnalyticTerrain>();
+  std::shared_ptr<const PointCloudMap> map;
+  ompl_layer::RobotBodyOptions body;
+  Eigen::Vector2d goal{8.6, 2.0};
+};
+inline DeadEndCorridor deadEndCorridor() {
+  DeadEndCorridor c;
+  c.terrain->gx = 0.0;
+  c.terrain->hi = {10.0, 4.0};
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 200; ++i)
+    for (int j = 0; j <= 80; ++j) pts.emplace_back(0.05 * i, 0.05 * j, 0.0);
+  const auto column = [&pts](double x, double y) {
+    for (int k = 1; k <= 7; ++k) pts.emplace_back(x, y, 0.05 * k);
+  };
+  for (int i = 0; i <= 60; ++i) {
+    column(6.0 + 0.05 * i, 2.0 - 0.375);
+    column(6.0 + 0.05 * i, 2.0 + 0.375);
+  }
+  for (int j = 0; j <= 15; ++j) column(9.0, 2.0 - 0.375 + 0.05 * j);
+  c.map = std::make_shared<const PointCloudMap>(PointCloudMap::fromPoints(pts));
+  c.body.map_resolution = 0.05;
+  c.body.flank_reach = 0.0;          // the walls' points alone are rigid
+  c.body.step_height = c.body.h_crit;  // no steps
+  return c;
+}
+
 /// SpaceInformation + ProblemDefinition over an AnalyticTerrain's bounds, with the terrain
-/// checker (no map: no body check; `body` for its limits), motion validator and the d/(1−τ)
-/// objective.
+/// checker (without a map no body check; `body` for its limits), motion validator and the
+/// d/(1−τ) objective.
 struct Scene {
   std::shared_ptr<const TerrainEstimator> terrain;
   std::shared_ptr<ompl_layer::ObstacleSet> obstacles = std::make_shared<ompl_layer::ObstacleSet>(0.25);
@@ -84,7 +118,8 @@ struct Scene {
   std::shared_ptr<ompl_layer::TraversabilityObjective> objective;
 
   Scene(std::shared_ptr<const AnalyticTerrain> t, Eigen::Vector2d start, Eigen::Vector2d goal,
-        double goal_radius = 0.3, double motion_resolution = 0.05, const ompl_layer::RobotBodyOptions& body = {})
+        double goal_radius = 0.3, double motion_resolution = 0.05, const ompl_layer::RobotBodyOptions& body = {},
+        std::shared_ptr<const PointCloudMap> map = nullptr)
       : terrain(t) {
     auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
     ompl::base::RealVectorBounds b(2);
@@ -94,7 +129,7 @@ struct Scene {
     b.setHigh(1, t->hi.y());
     space->setBounds(b);
     si = std::make_shared<ompl::base::SpaceInformation>(space);
-    checker = ompl_layer::installTerrainChecking(si, terrain, obstacles, body, nullptr, motion_resolution);
+    checker = ompl_layer::installTerrainChecking(si, terrain, obstacles, body, std::move(map), motion_resolution);
     si->setup();
     pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
     ompl::base::ScopedState<ompl::base::RealVectorStateSpace> s(space), g(space);

@@ -4,6 +4,7 @@
 #include "pe_rrtstar/common/geometry.h"
 #include "pe_rrtstar/ompl/path_cost.h"
 #include "pe_rrtstar/ompl/planar_nearest_neighbors.h"
+#include "pe_rrtstar/ompl/planar_state_space.h"
 #include "pe_rrtstar/ompl/perrtstar.h"
 #include "pe_rrtstar/ompl/planner_factory.h"
 
@@ -15,6 +16,7 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
@@ -336,6 +338,51 @@ TEST_F(PERRTstarScene, SolvesTheWallAndKeepsTheInflationRadius) {
 
 // Edges checked before an obstacle was found may cross its inflation disc later; PurnBranch
 // must remove them, so every exact path passes the space's own check() afterwards.
+// The goal inside a dead-end corridor where the padded body fits along but cannot turn
+// (test::deadEndCorridor): no tree vertex may lie there, but the robot stops at the goal, so
+// a goal motion needs only its arrival heading: PE-RRT* ends its path on one edge into the
+// corridor. No end-only goal motion is ever a parent.
+TEST_F(PERRTstarScene, ReachesAGoalWhereTheRobotCannotTurn) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const test::DeadEndCorridor corridor = test::deadEndCorridor();
+  test::Scene scene(corridor.terrain, {1.0, 2.0}, corridor.goal, 0.3, 0.05, corridor.body, corridor.map);
+  const auto goal = scene.state(corridor.goal.x(), corridor.goal.y());
+  ASSERT_FALSE(scene.checker->isValid(goal.get())) << "the body cannot turn in the corridor";
+  ASSERT_TRUE(scene.checker->isValid(goal.get(), 0.0)) << "it fits along it";
+  EXPECT_TRUE(scene.checker->isValidAtSomeHeading(goal.get()));
+  EXPECT_TRUE(ompl_layer::validAsAnEnd(*scene.si, goal.get()));
+
+  ompl::RNG::setSeed(3);
+  auto planner = makePlanner(scene);
+  planner->setRange(3.5);  // the edge into the goal spans the corridor from outside it
+  ompl::base::IterationTerminationCondition iterations(20000);
+  ASSERT_EQ(planner->solve(ompl::base::PlannerTerminationCondition(iterations)),
+            ompl::base::PlannerStatus::EXACT_SOLUTION);
+  const auto* path = scene.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  ASSERT_GE(path->getStateCount(), 2u);
+  EXPECT_TRUE(path->check());
+  const std::size_t last = path->getStateCount() - 1;
+  EXPECT_LE(ompl_layer::positionOf(path->getState(last)).x(), 9.0);
+  EXPECT_GE(ompl_layer::positionOf(path->getState(last)).x(), 8.3 - 1e-9);
+  for (std::size_t i = 0; i < last; ++i) EXPECT_TRUE(scene.si->isValid(path->getState(i))) << "vertex " << i;
+
+  ompl::base::PlannerData data(scene.si);
+  planner->getPlannerData(data);
+  std::size_t parents = 0, end_only = 0;
+  for (unsigned int v = 0; v < data.numVertices(); ++v) {
+    const ompl::base::State* s = data.getVertex(v).getState();
+    if (scene.si->isValid(s)) continue;
+    ++end_only;
+    EXPECT_TRUE(scene.pdef->getGoal()->isSatisfied(s)) << "only goal motions may fail the state check";
+    // PlannerData's edges run parent -> child.
+    std::vector<unsigned int> children;
+    data.getEdges(v, children);
+    parents += children.size();
+  }
+  EXPECT_GT(end_only, 0u);
+  EXPECT_EQ(parents, 0u) << "an end-only motion is no parent";
+}
+
 TEST_F(PERRTstarScene, EveryExactPathPassesTheSpacesCheck) {
   int exact = 0;
   for (const std::uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {

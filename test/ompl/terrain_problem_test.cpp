@@ -380,6 +380,32 @@ TEST(TerrainProblem, AGoalOnAnObstacleWithAnOpenRegionIsPlannedTo) {
   EXPECT_TRUE(p.si->isValid(end));
 }
 
+// A goal where the robot fits at its arrival heading but cannot turn (test::deadEndCorridor)
+// is no input error: a path ends there at one heading. The region check counts its points
+// as PE-RRT*'s end-only goal motions take them; the start, which the robot leaves at any
+// heading, still needs them all.
+TEST(TerrainProblem, AGoalTheRobotCannotTurnAtIsNoError) {
+  const test::DeadEndCorridor corridor = test::deadEndCorridor();
+  auto in = inputsOn(corridor.terrain);
+  in.map = corridor.map;
+  in.body = corridor.body;
+  in.start = {1.0, 2.0};
+  in.goal = corridor.goal;
+  const auto p = makeTerrainProblem(in);
+  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(region.goal_problem, "");
+  EXPECT_GT(region.passing, 0u);
+  ompl::base::ScopedState<> goal(p.si->getStateSpace());
+  goal[0] = corridor.goal.x();
+  goal[1] = corridor.goal.y();
+  EXPECT_FALSE(p.si->isValid(goal.get()));
+
+  in.start = corridor.goal;  // a start there is refused: no point within start_escape passes
+  in.goal = {1.0, 2.0};
+  expectError(in, {"the start (8.6, 2) fails the state check (the robot body meets a rigid map point at some "
+                   "heading), and no point within start_escape = 0.3 m of it passes"});
+}
+
 TEST(TerrainProblem, BadInputsNameTheProblemAndValue) {
   const auto terrain = test::wallTerrain();
   auto in = inputsOn(terrain);

@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace pe_rrtstar::ompl_layer {
@@ -38,6 +39,10 @@ namespace pe_rrtstar::ompl_layer {
 /// surviving node gets the cheapest parent among its neighbours (cost parent→new with
 /// τ(new)), and rewires them (cost new→neighbour with τ(neighbour)); nodes in the goal
 /// region become goal motions. Edges are checked with the space's motion validator.
+/// A path turns at its vertices, so a vertex must pass the validity checker (the body at
+/// every heading); but the robot stops at the goal: a node in the goal region that fails it
+/// is still added where its edge's own end check (the body at the arrival heading) passes,
+/// as a goal motion that is never a parent (an end-only motion).
 /// setup() keeps the tree in a PlanarNearestNeighbors grid on a 2D RealVectorStateSpace,
 /// unless a structure was set (setNearestNeighbors), and RRTstar's default elsewhere.
 ///
@@ -175,9 +180,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   const std::vector<Eigen::Vector2d>& bestPath();
   bool allocateSamplers();
   bool sample(ompl::base::State* state, ompl::base::GoalSampleableRegion* goal_s);
-  /// Whether no motion can end at the goal sample `state`: it fails the validity checker
-  /// (with the obstacles found so far) or its own lattice cell's motion check. Such a
-  /// sample is replaced by one uniform within the goal's threshold.
+  /// Whether no motion can end at the goal sample `state`: it fails the validity checker at
+  /// every heading (validAsAnEnd, with the obstacles found so far) or its own lattice
+  /// cell's motion check. Such a sample is replaced by one uniform within the goal's
+  /// threshold.
   bool goalSampleClosed(const ompl::base::State* state, const ompl::base::GoalRegion& goal) const;
   void extend(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
   Motion* chooseParent(const ompl::base::State* candidate, Motion* nearest, Scratch& scratch);
@@ -216,6 +222,10 @@ class PERRTstar : public ompl::geometric::InformedRRTstar {
   /// estimator's, which copies a whole TerrainEstimate. Erased with the motions PurnBranch
   /// frees, emptied by setup() and clear().
   std::unordered_map<const Motion*, TraversabilityObjective::Support> supports_;
+  /// Goal motions that failed the validity checker (free at their arrival heading only):
+  /// chooseParent never picks them and they rewire nothing. Erased with the motions
+  /// PurnBranch frees, emptied by setup() and clear().
+  std::unordered_set<const Motion*> end_only_;
 };
 
 }  // namespace pe_rrtstar::ompl_layer

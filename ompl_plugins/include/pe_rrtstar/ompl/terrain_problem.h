@@ -123,9 +123,10 @@ TerrainProblem makeTerrainProblem(const TerrainProblemInputs& inputs);
 
 /// What the checks leave of a problem's goal region: its centre and the points of rings
 /// out to the goal threshold, each walked at the rings' spacing or less (5 cm, or a tenth
-/// of a threshold above 0.5 m: 136 points at 0.3 m, at most about 350), tried as a start
-/// is (terrain, the inflation discs of the obstacles found so far, the state check, the
-/// motion check of its own lattice cell).
+/// of a threshold above 0.5 m: 136 points at 0.3 m, at most about 350), tried as a path's
+/// end (terrain, the inflation discs of the obstacles found so far, the state check at one
+/// heading at least, as PERRTstar's end-only goal motions ask, the motion check of its own
+/// lattice cell).
 struct GoalRegionCheck {
   std::size_t points = 0;   ///< Points tried, the centre among them.
   std::size_t passing = 0;  ///< Of them, those a path could end at.

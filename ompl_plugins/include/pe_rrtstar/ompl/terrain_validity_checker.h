@@ -99,7 +99,8 @@ struct RobotBodyOptions {
 /// alone does not decide). isValid(state) is
 /// yaw-independent and conservative: it requires every one of `yaw_samples` headings to be
 /// collision-free (the robot may turn in place there);
-/// isValid(state, yaw) tests one heading (used along motions).
+/// isValid(state, yaw) tests one heading (used along motions); isValidAtSomeHeading(state)
+/// asks for one of the `yaw_samples` headings (where the robot arrives and stops: a goal).
 ///
 /// clearance(state) is the 2D distance in metres from the state to the nearest known
 /// obstacle centre (nothing subtracted: not the inflation radius, not the body), or
@@ -120,6 +121,8 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   bool isValid(const ompl::base::State* state) const override;
   /// Validity with the body at heading `yaw` (rad, about the S-Plane normal).
   bool isValid(const ompl::base::State* state, double yaw) const;
+  /// Validity with the body at one of the yaw_samples headings at least.
+  bool isValidAtSomeHeading(const ompl::base::State* state) const;
   /// Validity of a point inside a motion (TerrainMotionValidator): the terrain is judged by
   /// the estimate at `terrain_at` (a lattice node whose Surf-Plane disc holds the state,
   /// input frame, metres), and, if `check_body`, the body at heading `yaw` is posed at the
@@ -198,5 +201,10 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   std::unique_ptr<const ReturnShape> shape_;
   bool steps_ = false;  ///< See checksSteps().
 };
+
+/// Whether a path may end at `state` as far as si's validity checker tells: a
+/// TerrainValidityChecker's isValidAtSomeHeading (the robot arrives at one heading and need
+/// not turn there), any other checker's isValid.
+bool validAsAnEnd(const ompl::base::SpaceInformation& si, const ompl::base::State* state);
 
 }  // namespace pe_rrtstar::ompl_layer
