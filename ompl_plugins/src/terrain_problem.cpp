@@ -147,6 +147,13 @@ constexpr double kPointStep = 0.05;
 // (about 350 points at most).
 double goalRingStep(double threshold) { return std::max(kPointStep, threshold / 10.0); }
 
+// "`where` `problem`", with the lattice note where `problem` is p's terrain's.
+std::string problemAt(const std::string& where, const Eigen::Vector2d& p, const TerrainEstimator& estimator,
+                      const std::string& problem) {
+  const bool terrain = !terrainProblem(p, estimator).empty();
+  return where + (terrain ? latticeNote(p, estimator) : "") + " " + problem;
+}
+
 // The nearest point within `radius` of `centre` that endpointProblem() passes, on rings
 // `step` apart (forEachRingPoint); none when no such point exists.
 std::optional<Eigen::Vector2d> nearestPassingPoint(const Eigen::Vector2d& centre, double radius, double step,
@@ -216,8 +223,7 @@ Eigen::Vector2d plannedStart(const TerrainProblemInputs& in, const ompl::base::S
   }
   if ((escape = retracedStart(in, problem, si, estimator, obstacles))) return escape->to;
   if (!in.check_endpoint_terrain) return in.start;
-  const bool terrain = !terrainProblem(in.start, estimator).empty();
-  const std::string message = where + (terrain ? latticeNote(in.start, estimator) : "") + " " + problem;
+  const std::string message = problemAt(where, in.start, estimator, problem);
   std::vector<std::string> tried;
   if (in.start_escape > 0.0) tried.push_back("within start_escape = " + formatShortest(in.start_escape) + " m of it");
   if (retraceApplies(in))
@@ -240,10 +246,8 @@ void checkGoal(const TerrainProblemInputs& in, const ompl::base::SpaceInformatio
   if (problem.empty() ||
       nearestPassingPoint(in.goal, in.threshold, goalRingStep(in.threshold), Endpoint::kGoal, si, estimator, obstacles))
     return;
-  const bool terrain = !terrainProblem(in.goal, estimator).empty();
-  throw InputError(where + (terrain ? latticeNote(in.goal, estimator) : "") + " " + problem +
-                   ", and no point tried within the goal threshold (" + formatShortest(in.threshold) +
-                   " m) of it passes the checks: no path can end there");
+  throw InputError(problemAt(where, in.goal, estimator, problem) + ", and no point tried within the goal threshold (" +
+                   formatShortest(in.threshold) + " m) of it passes the checks: no path can end there");
 }
 
 ompl::base::ProblemDefinitionPtr makeDefinition(const TerrainProblemInputs& in, const Eigen::Vector2d& from,
