@@ -130,14 +130,15 @@ TEST(PerrtPlanStartEscape, AStartBesideATreeIsLeftByTheNearestPointThatPasses) {
     break;
   }
   ASSERT_FALSE(start.empty()) << "no tree in the scene";
-  // The same point as a goal: a path may end anywhere within the threshold, so it is an
-  // error only when no point within it passes either (5 cm there; 0.3 m reaches past).
+  // The same point as a goal: a path may end anywhere within the threshold, at one heading,
+  // so it is an error only when no point within it passes at any heading (5 cm there, 0.2 m
+  // from the trunk; 0.3 m reaches past).
   const std::string goal = " --set problem.goal.x=" + std::to_string(x) + " --set problem.goal.y=" + std::to_string(y);
   const auto closed = perrt("plan " + cfg + goal + " --quiet --set problem.threshold=0.05 --set 'output.dir=" +
                             dir.path("closed") + "'");
   EXPECT_EQ(closed.exit_code, 1);
   EXPECT_NE(closed.err.find("the goal ("), std::string::npos) << closed.err;
-  EXPECT_NE(closed.err.find(") fails the state check (the robot body meets a rigid map point at some heading), and "
+  EXPECT_NE(closed.err.find(") fails the state check (the robot body meets a rigid map point at every heading), and "
                             "no point tried within the goal threshold (0.05 m) of it passes the checks"),
             std::string::npos)
       << closed.err;
