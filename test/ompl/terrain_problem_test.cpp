@@ -280,6 +280,18 @@ TEST(TerrainProblem, ASolutionStartingInsideALaterDiscPassesAsThePlannerJudgedIt
   EXPECT_FALSE(ompl_layer::solutionPassesChecks(path, *p.obstacles));
 }
 
+// The problem of `in` builds; its goal fails with `goal_problem` while some point of its
+// region passes, and PE-RRT* (seed 1) reaches the region.
+ompl_layer::TerrainProblem expectOpenRegionSolved(const TerrainProblemInputs& in, const std::string& goal_problem) {
+  auto p = makeTerrainProblem(in);
+  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
+  EXPECT_EQ(region.goal_problem, goal_problem);
+  EXPECT_GT(region.passing, 0u);
+  ompl::RNG::setSeed(1);
+  expectPERRTstarSolves(p);
+  return p;
+}
+
 TEST(TerrainProblem, TheGoalRegionCheckCountsThePointsAPathCouldEndAt) {
   auto in = inputsOn(test::wallTerrain());
   // Rings at 0.05 ... 0.3 m with ceil(2 pi r / 0.05 m) points each (7, 13, 19, 26, 32, 38),
@@ -348,14 +360,9 @@ TEST(TerrainProblem, AGoalRegionWithNoPointThatPassesIsAnError) {
   in.check_endpoint_terrain = true;
   for (const double threshold : {0.3, 0.1}) {
     in.threshold = threshold;
-    const auto p = makeTerrainProblem(in);
-    const auto region = ompl_layer::checkGoalRegion(*p.pdef);
-    EXPECT_EQ(region.goal_problem, "fails the motion check of its own terrain lattice cell");
-    EXPECT_GT(region.passing, 0u);
     // At 0.1 m the open part is a sliver no uniform sample finds in time: PE-RRT*'s goal
     // samples aim at the region when no motion can end at the goal state.
-    ompl::RNG::setSeed(1);
-    expectPERRTstarSolves(p);
+    expectOpenRegionSolved(in, "fails the motion check of its own terrain lattice cell");
   }
 }
 
@@ -368,12 +375,7 @@ TEST(TerrainProblem, AGoalOnAnObstacleWithAnOpenRegionIsPlannedTo) {
   auto in = inputsOn(test::wallTerrain());
   in.goal = {5.0, 4.25};
   ASSERT_TRUE(in.estimator->estimate(in.goal.x(), in.goal.y()).obstacle);
-  const auto p = makeTerrainProblem(in);
-  const auto region = ompl_layer::checkGoalRegion(*p.pdef);
-  EXPECT_EQ(region.goal_problem, "is on an obstacle");
-  EXPECT_GT(region.passing, 0u);
-  ompl::RNG::setSeed(1);
-  expectPERRTstarSolves(p);
+  const auto p = expectOpenRegionSolved(in, "is on an obstacle");
   const auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
   const ompl::base::State* end = path->getState(path->getStateCount() - 1);
   EXPECT_LE((ompl_layer::positionOf(end) - in.goal).norm(), in.threshold + 1e-9);
