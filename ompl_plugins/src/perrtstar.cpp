@@ -331,7 +331,8 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
   // The body and the checker's own rules, at every heading; in the goal region the
   // motion's end check at its arrival heading suffices (an end-only motion).
   const bool turns_here = si_->isValid(candidate);
-  if (!turns_here && !pdef_->getGoal()->isSatisfied(candidate)) return;
+  const bool in_goal = pdef_->getGoal()->isSatisfied(candidate);
+  if (!turns_here && !in_goal) return;
   Motion* parent = chooseParent(candidate, nearest, scratch);
   if (parent == nullptr) return;
 
@@ -348,7 +349,7 @@ void PERRTstar::extend(const ompl::base::State* candidate, Motion* nearest, Scra
     rewire(motion, scratch.neighbours);
   else
     end_only_.insert(motion);
-  if (pdef_->getGoal()->isSatisfied(motion->state)) {
+  if (in_goal) {  // motion->state is a copy of the candidate
     motion->inGoal = true;
     goalMotions_.push_back(motion);
   }
