@@ -12,6 +12,8 @@
 //                 [--rise-across 0|1]   (RobotBodyOptions::rise_across, [robot] rise_across, 1)
 //                 [--flank-reach M]   (RobotBodyOptions::flank_reach, [robot] flank_reach)
 //                 [--step-height M]   (RobotBodyOptions::step_height, [robot] step_height; h_crit: off)
+//                 [--solid-height M]   (RobotBodyOptions::solid_height; default the estimator's
+//                                       overhead_clearance, as `perrt plan`; 0: off)
 //
 // Part 1, PE-RRT* alone, one run per planner seed 1..runs, each `--time` seconds (5 s):
 //   first  = wall time from solve() to the first exact solution (the estimator and
@@ -57,8 +59,9 @@
 #include <iostream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -91,6 +94,7 @@ struct Options {
   bool rise_across = pe_rrtstar::RobotConfig{}.rise_across;  ///< motions bound the rise beside them too
   double flank_reach = pe_rrtstar::RobotConfig{}.flank_reach;  ///< rigid structure's flank below h_crit (m)
   double step_height = pe_rrtstar::RobotConfig{}.step_height;  ///< single-layer returns rigid above it (m)
+  std::optional<double> solid_height;  ///< solid caps above the body rigid up to it (m); unset: robotBody()'s
 };
 
 // "a=1,b=2" -> (a, 1) and (b, 2); exits with a message naming `option` on an entry without '='.
@@ -122,7 +126,7 @@ Options parseOptions(int argc, char** argv) {
     std::cerr << "usage: bench_planner [--preset NAME] [--scene-seed N] [--runs N] [--time S] [--compare-time S] "
                  "[--resolution M] [--size M] [--compare 0|1] [--seed N] [--iterations N] "
                  "[--params NAME=VALUE[,...]] [--set NAME=VALUE[,...]] [--trace 0|1] [--padding M] [--warm-up S] [--terrain-lattice 0|1] "
-                 "[--rise-across 0|1] [--flank-reach M] [--step-height M]\n";
+                 "[--rise-across 0|1] [--flank-reach M] [--step-height M] [--solid-height M]\n";
     std::exit(2);
   }
   for (const auto& [key, value] : args) {
@@ -145,6 +149,7 @@ Options parseOptions(int argc, char** argv) {
     else if (key == "--rise-across") o.rise_across = value != "0";
     else if (key == "--flank-reach") o.flank_reach = std::stod(value);
     else if (key == "--step-height") o.step_height = std::stod(value);
+    else if (key == "--solid-height") o.solid_height = std::stod(value);
     else {
       std::cerr << "bench_planner: unknown option " << key << "\n";
       std::exit(2);
@@ -192,6 +197,7 @@ Problem makeProblem(const SceneInputs& in, const std::string& planner_name, cons
   inputs.body.rise_across = o.rise_across;
   inputs.body.flank_reach = o.flank_reach;
   inputs.body.step_height = o.step_height;
+  if (o.solid_height) inputs.body.solid_height = *o.solid_height;
   inputs.check_endpoint_terrain = false;  // PrevMap's view may reject an endpoint: a failed run
   inputs.terrain_on_lattice = o.terrain_lattice;
   const pl::TerrainProblem problem = pl::makeTerrainProblem(inputs);

@@ -343,6 +343,7 @@ RobotBodyOptions robotBody(const RobotConfig& robot, const EstimatorParameters& 
   body.flank_reach = robot.flank_reach;
   body.flank_height = robot.flank_height;
   body.step_height = robot.step_height;
+  body.solid_height = robot.solid_height.value_or(parameters.surf.overhead_clearance);
   body.map_resolution = parameters.map_resolution;
   body.h_crit = parameters.traversability.h_crit;
   body.s_crit = parameters.traversability.s_crit;

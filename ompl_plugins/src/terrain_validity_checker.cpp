@@ -80,6 +80,8 @@ void RobotBodyOptions::validate() const {
   if (!(step_height > 0.0))
     throw InputError("robot body: step_height must be > 0 m (h_crit or more: off; got " + std::to_string(step_height) +
                      ")");
+  if (!(solid_height >= 0.0))
+    throw InputError("robot body: solid_height must be >= 0 m (got " + std::to_string(solid_height) + ")");
   if (!(map_resolution > 0.0) || !std::isfinite(map_resolution))
     throw InputError("robot body: map_resolution must be finite and > 0 m (got " + std::to_string(map_resolution) +
                      ")");
@@ -102,7 +104,8 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
   steps_ = body_.step_height < body_.h_crit && checksBody();
-  if (steps_ || (body_.flank_reach > 0.0 && checksBody()))
+  caps_ = body_.solid_height > body_.height + body_.point_radius && checksBody();
+  if (steps_ || caps_ || (body_.flank_reach > 0.0 && checksBody()))
     shape_ = std::make_unique<const ReturnShape>(map_, body_.map_resolution);
   if (steps_) requireMapSampledAtResolution(*shape_, body_);
 }
@@ -190,32 +193,36 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
   const double top = body_.height + body_.point_radius;
+  const bool caps = checksCaps();
+  const double ceiling = caps ? body_.solid_height : top;
   // The points of each cell that may stand between lowest_of_cell(cell) (no lower than
-  // `lowest`) and the body's top above the S-Plane (margins for the frame change's rounding).
-  const auto scan = [&](double r, double lowest, auto&& lowest_of_cell, auto&& g) {
+  // `lowest`) and `highest` above the S-Plane (margins for the frame change's rounding).
+  const auto scan = [&](double r, double lowest, auto&& lowest_of_cell, double highest, auto&& g) {
     // The same local-frame query as PointCloudMap::cylinderQuery.
     map_->local().forEachInRadiusNearPlaneByCell(
         static_cast<float>(e.x - origin.x()), static_cast<float>(e.y - origin.y()), static_cast<float>(r),
-        local_centre, n, lowest - 1e-6, [&](std::size_t cell) { return lowest_of_cell(cell) - 1e-6; }, top + 1e-6,
+        local_centre, n, lowest - 1e-6, [&](std::size_t cell) { return lowest_of_cell(cell) - 1e-6; }, highest + 1e-6,
         [&](const Eigen::Vector3f& local) {
           const Eigen::Vector3d p = map_->toInput(local);
           g(local, p, n.dot(p - centre));  // height above the S-Plane
         });
   };
   const Eigen::Vector3f* const first = map_->local().points().data();
-  // A rigid top: above h_crit, or a step's single surface layer above step_height (only in
-  // cells that may hold one: inside vegetation the band below h_crit is not even read).
+  // A rigid top: above h_crit up to the body's top, a solid cap above it (up to
+  // solid_height), or a step's single surface layer above step_height (only in cells that
+  // may hold one: inside vegetation the band below h_crit is not even read).
   const bool steps = checksSteps();
   const double step = steps ? std::min(body_.step_height, body_.h_crit) : body_.h_crit;
   const auto topFloor = [&](std::size_t cell) { return steps && shape_->singleLayerCell(cell) ? step : body_.h_crit; };
   const auto rigidTop = [&](const Eigen::Vector3f& local, double h) {
-    if (!(h < top)) return false;
+    const auto index = static_cast<std::size_t>(&local - first);
+    if (!(h < top)) return caps && h <= ceiling && shape_->solid(index);
     if (h > body_.h_crit) return true;
-    return steps && h > step && shape_->singleLayer(static_cast<std::size_t>(&local - first));
+    return steps && h > step && shape_->singleLayer(index);
   };
   const double reach = body_.flank_reach;
   if (!(reach > 0.0)) {
-    scan(radius, step, topFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+    scan(radius, step, topFloor, ceiling, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
       if (rigidTop(local, h)) f(local, p);
     });
     return;
@@ -230,7 +237,7 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   // Only solid ones have a flank: in grass and bushes (the common case near rigid points)
   // none is, and that ends the query.
   std::vector<Eigen::Vector2f> solid_tops;
-  scan(radius + reach, step, topFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+  scan(radius + reach, step, topFloor, ceiling, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     if (!rigidTop(local, h)) return;
     if (shape_->solid(static_cast<std::size_t>(&local - first))) solid_tops.push_back(local.head<2>());
     if (inside(local)) f(local, p);
@@ -244,7 +251,7 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     const auto [lower, upper] = index.cellBox(cell);
     return near_top.mayReach(lower, upper) ? body_.flank_height : std::numeric_limits<double>::infinity();
   };
-  scan(radius, body_.flank_height, flankFloor, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+  scan(radius, body_.flank_height, flankFloor, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     // A step's own points inside the disc were passed on by the first scan.
     if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && near_top.near(local.x(), local.y()))
       f(local, p);

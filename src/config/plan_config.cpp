@@ -122,9 +122,10 @@ void readRobot(PlanConfig& c) {
     else if (e->key == "flank_reach") c.robot.flank_reach = nonNegative(*e);
     else if (e->key == "flank_height") c.robot.flank_height = nonNegative(*e);
     else if (e->key == "step_height") c.robot.step_height = positive(*e);
+    else if (e->key == "solid_height") c.robot.solid_height = nonNegative(*e);
     else
       throwEntryError(*e, "unknown key in [robot] (length, width, height, padding, rise_across, flank_reach, flank_height, "
-                          "step_height)");
+                          "step_height, solid_height)");
   }
 }
 

@@ -76,6 +76,12 @@ TEST(PlanConfig, OverridesFromTheCommandLine) {
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.flank_height=0.08"}).robot.flank_height, 0.08);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {}).robot.step_height, 0.15);
   EXPECT_DOUBLE_EQ(PlanConfig::read(path, {"robot.step_height=0.3"}).robot.step_height, 0.3);
+  EXPECT_FALSE(PlanConfig::read(path, {}).robot.solid_height);
+  EXPECT_EQ(PlanConfig::read(path, {"robot.solid_height=0"}).robot.solid_height, 0.0);
+  for (const char* kv : {"robot.solid_height=-1", "robot.solid_height=nan"}) {
+    const std::string e = errorOf(path, {kv});
+    EXPECT_NE(e.find("solid_height"), std::string::npos) << kv << ": " << e;
+  }
   for (const char* kv : {"robot.step_height=0", "robot.step_height=nan"}) {
     const std::string e = errorOf(path, {kv});
     EXPECT_NE(e.find("step_height"), std::string::npos) << kv << ": " << e;

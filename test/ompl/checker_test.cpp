@@ -779,6 +779,92 @@ TEST_F(FlankChecker, BadFlankOptionsAreRejectedByName) {
   rejects(0.2, std::nan(""), "flank_height");
 }
 
+// A level 5 cm map (the soak's scenes) with
+// - a tall, narrow rock at (2, 2): a half-ellipsoid of radius 0.3 m and height 0.5 m. Above
+//   the body's top (0.41 m) its cap is solid; its shoulder between h_crit and the top is
+//   not (within 0.1 m some return lies 0.1 m lower), and its rim below h_crit reaches
+//   0.24–0.3 m from the centre;
+// - a flat slab 1 m up over the square [0.7, 1.3] × [2.7, 3.3] with the ground's returns
+//   under it (a canopy or an overhang), and the same at x 2.7–3.3 without them.
+class SolidCapChecker : public ::testing::Test {
+ protected:
+  SolidCapChecker() {
+    std::vector<Eigen::Vector3d> pts;
+    for (const auto& p : test::tiltedPlane(2.0, 2.0, 2.0, 0.05, 0.0, 0.0, 0.0)) {
+      const bool under_rock = (p.head<2>() - Eigen::Vector2d(2.0, 2.0)).norm() < 0.3;
+      const bool under_roof = p.x() > 2.65 && p.x() < 3.35 && p.y() > 2.65 && p.y() < 3.35;
+      if (!under_rock && !under_roof) pts.push_back(p);
+    }
+    const auto rock = dome(2.0, 2.0, 0.3, 0.5, 0.05);
+    pts.insert(pts.end(), rock.begin(), rock.end());
+    for (const double cx : {1.0, 3.0})
+      for (const auto& p : test::tiltedPlane(cx, 3.0, 0.3, 0.05, 1.0, 0.0, 0.0)) pts.push_back(p);
+    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+    terrain->lo = {0.0, 0.0};
+    terrain->hi = {4.0, 4.0};
+    terrain->gx = 0.0;
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 4.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+  }
+  TerrainValidityChecker checker(double solid_height) const {
+    ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
+    body.solid_height = solid_height;
+    body.step_height = body.h_crit;  // no steps: the cap and its flank alone
+    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  }
+  ompl::base::ScopedState<> state(double x, double y) const {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    s[0] = x;
+    s[1] = y;
+    return s;
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<PointCloudMap> map;
+  ompl::base::SpaceInformationPtr si;
+};
+
+// Side-on at y = 2.54 the padded box's edge is 0.24 m from the rock's centre, over its rim
+// (0.12–0.28 m high): without the cap no return the box meets is rigid or solid, so the
+// rim passed as grass does; the cap's solid returns make it a flank. At y = 2.65 the box
+// clears the rock.
+TEST_F(SolidCapChecker, ATallRocksSolidCapMakesItsRimAFlank) {
+  const double side_on = 0.0;  // heading along x: the box's width along y
+  const TerrainValidityChecker without = checker(0.0), with = checker(1.5);
+  EXPECT_TRUE(without.isValid(state(2.0, 2.54).get(), side_on));
+  EXPECT_FALSE(with.isValid(state(2.0, 2.54).get(), side_on));
+  EXPECT_TRUE(with.isValid(state(2.0, 2.65).get(), side_on));
+  // Both see the shoulder above h_crit.
+  EXPECT_FALSE(without.isValid(state(2.0, 2.45).get(), side_on));
+}
+
+// Under the slab with the ground beneath it the body passes (its returns are not solid);
+// the slab seen only from above is a structure's cap, rigid down to the ground, but only
+// up to solid_height.
+TEST_F(SolidCapChecker, ASolidCapIsRigidUpToSolidHeightAndAnOverhangIsNot) {
+  const TerrainValidityChecker with = checker(1.5), without = checker(0.0), lower = checker(0.9);
+  for (const double yaw : {0.0, 0.7}) {
+    EXPECT_TRUE(with.isValid(state(1.0, 3.0).get(), yaw)) << yaw;
+    EXPECT_FALSE(with.isValid(state(3.0, 3.0).get(), yaw)) << yaw;
+    EXPECT_TRUE(without.isValid(state(3.0, 3.0).get(), yaw)) << yaw;
+    EXPECT_TRUE(lower.isValid(state(3.0, 3.0).get(), yaw)) << yaw;
+  }
+}
+
+TEST_F(SolidCapChecker, BadSolidHeightIsRejectedByName) {
+  for (const double h : {-0.1, std::nan("")}) {
+    ompl_layer::RobotBodyOptions body;
+    body.solid_height = h;
+    expectRejected(si, terrain, map, body, "solid_height", std::to_string(h));
+  }
+  ompl_layer::RobotBodyOptions unbounded;
+  unbounded.solid_height = std::numeric_limits<double>::infinity();  // every height
+  unbounded.step_height = unbounded.h_crit;
+  const TerrainValidityChecker every(si, terrain, std::make_shared<ObstacleSet>(), unbounded, map);
+  EXPECT_FALSE(every.isValid(state(3.0, 3.0).get(), 0.0));
+  EXPECT_TRUE(every.isValid(state(1.0, 3.0).get(), 0.0));
+}
+
 TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   const ompl_layer::RobotBodyOptions body;
   const RobotConfig robot;
@@ -793,6 +879,7 @@ TEST(RobotBodyOptions, DefaultsAreTheConfigurationsAndTheEstimators) {
   EXPECT_EQ(body.flank_height, robot.flank_height);
   EXPECT_EQ(body.step_height, robot.step_height);
   EXPECT_EQ(body.map_resolution, EstimatorParameters{}.map_resolution);
+  EXPECT_EQ(body.solid_height, EstimatorParameters{}.surf.overhead_clearance);
 }
 
 // A level 2 cm map, points at the cells' centres, with

@@ -75,6 +75,21 @@ void expectPERRTstarSolves(const ompl_layer::TerrainProblem& p) {
   EXPECT_EQ(planner->solve(ptc), ompl::base::PlannerStatus::EXACT_SOLUTION);
 }
 
+// The [robot] section over the estimator's parameters: solid_height falls back to the
+// estimator's overhead_clearance, as h_crit and s_crit come from its traversability model.
+TEST(TerrainProblem, RobotBodyTakesTheRobotSectionAndTheEstimatorsLimits) {
+  EstimatorParameters params;
+  params.surf.overhead_clearance = 2.5;
+  params.traversability.h_crit = 0.25;
+  RobotConfig robot;
+  robot.padding = 0.05;
+  EXPECT_EQ(ompl_layer::robotBody(robot, params).solid_height, 2.5);
+  EXPECT_EQ(ompl_layer::robotBody(robot, params).h_crit, 0.25);
+  EXPECT_EQ(ompl_layer::robotBody(robot, params).padding, 0.05);
+  robot.solid_height = 0.0;
+  EXPECT_EQ(ompl_layer::robotBody(robot, params).solid_height, 0.0);
+}
+
 TEST(TerrainProblem, WiresSpaceCheckerGoalObjectiveAndContext) {
   const auto terrain = test::wallTerrain();
   const auto in = inputsOn(terrain);

@@ -26,6 +26,8 @@ struct RobotConfig {
   double flank_reach = 0.2;   ///< ompl_layer::RobotBodyOptions::flank_reach.
   double flank_height = 0.05; ///< ompl_layer::RobotBodyOptions::flank_height.
   double step_height = 0.15;  ///< ompl_layer::RobotBodyOptions::step_height (h_crit or more: off).
+  /// ompl_layer::RobotBodyOptions::solid_height; unset: [estimator] overhead_clearance.
+  std::optional<double> solid_height;
 };
 
 /// [problem]: what to plan. Paths are absolute (resolved against the file's directory).

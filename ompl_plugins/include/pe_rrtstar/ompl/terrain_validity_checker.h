@@ -20,7 +20,8 @@ namespace pe_rrtstar::ompl_layer {
 struct RobotBodyOptions {
   double length = 0.6;   ///< Along the heading.
   double width = 0.4;    ///< Across the heading.
-  /// Above the S-Plane; points higher than this pass over the body. The defaults are
+  /// Above the S-Plane; points higher than this pass over the body (unless solid, up to
+  /// solid_height). The defaults are
   /// RobotConfig's (perrt's [robot] section); a test keeps them equal.
   double height = 0.4;
   /// Map points more than h_crit above the S-Plane are rigid (vegetation below it is
@@ -66,6 +67,16 @@ struct RobotBodyOptions {
   /// are tops with flanks (flank_reach) as those above h_crit. h_crit or more turns it
   /// off. > 0.
   double step_height = 0.15;
+  /// A solid return (as for flank_reach) higher than the body's top and at most
+  /// solid_height above the S-Plane is the cap of a structure taller than the body, a
+  /// boulder's: rigid, a column down to the S-Plane like the rest, and a flank's top. A
+  /// tall rock's cap is solid where its shoulder between h_crit and the body's top is
+  /// often too steep to be; an overhang or a canopy that the body passes under has the
+  /// ground's returns beneath it and is not. robotBody() sets the estimator's
+  /// overhead_clearance (returns higher above the floor are overhead to the Surf-Plane fit
+  /// too; default equal, by test). Metres, >= 0 (infinity: every height); the body's
+  /// height plus point_radius or less turns it off.
+  double solid_height = 1.5;
   /// The map's point spacing, metres (the estimator's map_resolution): one surface layer
   /// holds one return per map_resolution² of area. With steps on, a map whose returns fill
   /// less than half of this grid's columns (ReturnShape::columnOccupancy) is refused. > 0.
@@ -91,7 +102,8 @@ struct RobotBodyOptions {
 /// (x, y, z_S) + n·height/2 with n the S-Plane normal, rotated by the heading about n.
 /// Rigid points are map points within the box's circumscribed footprint circle (widened by
 /// the lean of its top on a slope) that stand more than h_crit above the S-Plane, or more
-/// than step_height in a single surface layer (a low rock); each stands for the structure
+/// than step_height in a single surface layer (a low rock), or that are solid above the
+/// body's top up to solid_height (a tall rock's cap); each stands for the structure
 /// under it down to the S-Plane (a trunk's base, a rock's flank), and with `flank_reach`
 /// the returns beside a solid one are rigid too (its rim below that): only when some exist
 /// (rare) is the box tested against a vertical capsule of
@@ -183,13 +195,16 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   double footprintRadius(const Eigen::Vector3d& n) const;
   /// Calls f(local, input) for every map point within 2D `radius` of e's centre standing
   /// between h_crit and the body's top above e's S-Plane, for the steps' points
-  /// (RobotBodyOptions::step_height) and for the flank points (flank_reach) within it.
+  /// (RobotBodyOptions::step_height), the solid caps above the body (solid_height) and
+  /// the flank points (flank_reach) within it.
   template <class F>
   void forEachRigidPoint(const TerrainEstimate& e, double radius, F&& f) const;
   std::vector<Eigen::Vector3d> rigidPoints(const TerrainEstimate& e) const;
   LocalPoints rigidPointsNear(const TerrainEstimate& node, double reach) const;
   /// Whether steps lower than h_crit are rigid (RobotBodyOptions::step_height).
   bool checksSteps() const { return steps_; }
+  /// Whether solid caps above the body are rigid (RobotBodyOptions::solid_height).
+  bool checksCaps() const { return caps_; }
 
   std::shared_ptr<const TerrainEstimator> estimator_;
   std::shared_ptr<ObstacleSet> obstacles_;
@@ -197,9 +212,10 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   std::shared_ptr<const PointCloudMap> map_;
   std::vector<double> all_yaws_;
   std::unique_ptr<RigidCache> rigid_cache_;  ///< Null when body_.rigid_cache_capacity is 0.
-  /// The map's solid and single-layer returns. Null without flanks and steps.
+  /// The map's solid and single-layer returns. Null without flanks, steps and caps.
   std::unique_ptr<const ReturnShape> shape_;
   bool steps_ = false;  ///< See checksSteps().
+  bool caps_ = false;   ///< See checksCaps().
 };
 
 /// Whether a path may end at `state` as far as si's validity checker tells: a
