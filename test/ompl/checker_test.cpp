@@ -672,7 +672,44 @@ void addRing(std::vector<Eigen::Vector3d>& pts, double cx, double cy, double rad
 //   lies 0.1 m lower) ends 0.2 m from the centre, where the ground returns beside the
 //   slab come within 0.1 m;
 // - the same at (3.2, 0.8) as vegetation: under every top return another 0.2 m deeper.
-class FlankChecker : public ::testing::Test {
+// A checker fixture over a level 4 m × 4 m map of `pts` and its analytic terrain.
+class LevelMapChecker : public ::testing::Test {
+ protected:
+  void setMap(const std::vector<Eigen::Vector3d>& pts) {
+    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
+    terrain->lo = {0.0, 0.0};
+    terrain->hi = {4.0, 4.0};
+    terrain->gx = 0.0;  // level, as the map
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 4.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+  }
+  TerrainValidityChecker checkerWith(const ompl_layer::RobotBodyOptions& body) const {
+    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+  }
+  ompl::base::ScopedState<> state(double x, double y) const {
+    ompl::base::ScopedState<> s(si->getStateSpace());
+    s[0] = x;
+    s[1] = y;
+    return s;
+  }
+  // Side-on at x = 2 (the box's width along y): `without` passes over a rim at y = rim
+  // where `with` does not, `with` clears the structure at y = clear, and both meet its
+  // rigid part at y = core.
+  void expectRimRigidOnlyWith(const TerrainValidityChecker& without, const TerrainValidityChecker& with, double rim,
+                              double clear, double core) const {
+    const double side_on = 0.0;
+    EXPECT_TRUE(without.isValid(state(2.0, rim).get(), side_on));
+    EXPECT_FALSE(with.isValid(state(2.0, rim).get(), side_on));
+    EXPECT_TRUE(with.isValid(state(2.0, clear).get(), side_on));
+    EXPECT_FALSE(without.isValid(state(2.0, core).get(), side_on));
+  }
+  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
+  std::shared_ptr<PointCloudMap> map;
+  ompl::base::SpaceInformationPtr si;
+};
+
+class FlankChecker : public LevelMapChecker {
  protected:
   FlankChecker() {
     std::vector<Eigen::Vector3d> pts;
@@ -691,43 +728,22 @@ class FlankChecker : public ::testing::Test {
       addRing(pts, cx, 0.8, 0.4, 0.1);
       addRing(pts, cx, 0.8, 0.35, 0.03);
     }
-    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
-    terrain->lo = {0.0, 0.0};
-    terrain->hi = {4.0, 4.0};
-    terrain->gx = 0.0;  // level, as the map
-    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-    space->setBounds(0.0, 4.0);
-    si = std::make_shared<ompl::base::SpaceInformation>(space);
+    setMap(pts);
   }
   TerrainValidityChecker checker(double reach) const {
     ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
     body.flank_reach = reach;
     body.flank_height = 0.05;
     body.step_height = body.h_crit;  // flanks of what stands above h_crit only (steps: StepChecker)
-    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+    return checkerWith(body);
   }
-  ompl::base::ScopedState<> state(double x, double y) const {
-    ompl::base::ScopedState<> s(si->getStateSpace());
-    s[0] = x;
-    s[1] = y;
-    return s;
-  }
-  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
-  std::shared_ptr<PointCloudMap> map;
-  ompl::base::SpaceInformationPtr si;
 };
 
 // Side-on 0.7 m from the dome's centre the padded box (half-width 0.3 m) reaches 0.4 m,
 // over the rim where the dome is 0.24 m high: passable as grass without the flank, rigid
 // with it (0.07 m from the rigid part). At 0.85 m the box clears the whole dome.
 TEST_F(FlankChecker, ARocksRimBelowHCritIsRigidWithinFlankReach) {
-  const double side_on = 0.0;  // heading along x: the box's width along y
-  const TerrainValidityChecker bare = checker(0.0), flank = checker(0.2);
-  EXPECT_TRUE(bare.isValid(state(2.0, 2.7).get(), side_on));
-  EXPECT_FALSE(flank.isValid(state(2.0, 2.7).get(), side_on));
-  EXPECT_TRUE(flank.isValid(state(2.0, 2.85).get(), side_on));
-  // Both see the part above h_crit.
-  EXPECT_FALSE(bare.isValid(state(2.0, 2.6).get(), side_on));
+  expectRimRigidOnlyWith(checker(0.0), checker(0.2), 2.7, 2.85, 2.6);  // the core: above h_crit
 }
 
 // Side-on at y = 1.48 the box's edge, y = 1.18, is 0.38 m from the slab's centre: over the
@@ -786,7 +802,7 @@ TEST_F(FlankChecker, BadFlankOptionsAreRejectedByName) {
 //   0.24–0.3 m from the centre;
 // - a flat slab 1 m up over the square [0.7, 1.3] × [2.7, 3.3] with the ground's returns
 //   under it (a canopy or an overhang), and the same at x 2.7–3.3 without them.
-class SolidCapChecker : public ::testing::Test {
+class SolidCapChecker : public LevelMapChecker {
  protected:
   SolidCapChecker() {
     std::vector<Eigen::Vector3d> pts;
@@ -799,29 +815,14 @@ class SolidCapChecker : public ::testing::Test {
     pts.insert(pts.end(), rock.begin(), rock.end());
     for (const double cx : {1.0, 3.0})
       for (const auto& p : test::tiltedPlane(cx, 3.0, 0.3, 0.05, 1.0, 0.0, 0.0)) pts.push_back(p);
-    map = std::make_shared<PointCloudMap>(PointCloudMap::fromPoints(pts));
-    terrain->lo = {0.0, 0.0};
-    terrain->hi = {4.0, 4.0};
-    terrain->gx = 0.0;
-    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-    space->setBounds(0.0, 4.0);
-    si = std::make_shared<ompl::base::SpaceInformation>(space);
+    setMap(pts);
   }
   TerrainValidityChecker checker(double solid_height) const {
     ompl_layer::RobotBodyOptions body;  // padded: the tested half-width is 0.3 m
     body.solid_height = solid_height;
     body.step_height = body.h_crit;  // no steps: the cap and its flank alone
-    return TerrainValidityChecker(si, terrain, std::make_shared<ObstacleSet>(), body, map);
+    return checkerWith(body);
   }
-  ompl::base::ScopedState<> state(double x, double y) const {
-    ompl::base::ScopedState<> s(si->getStateSpace());
-    s[0] = x;
-    s[1] = y;
-    return s;
-  }
-  std::shared_ptr<test::AnalyticTerrain> terrain = std::make_shared<test::AnalyticTerrain>();
-  std::shared_ptr<PointCloudMap> map;
-  ompl::base::SpaceInformationPtr si;
 };
 
 // Side-on at y = 2.54 the padded box's edge is 0.24 m from the rock's centre, over its rim
@@ -829,13 +830,7 @@ class SolidCapChecker : public ::testing::Test {
 // rim passed as grass does; the cap's solid returns make it a flank. At y = 2.65 the box
 // clears the rock.
 TEST_F(SolidCapChecker, ATallRocksSolidCapMakesItsRimAFlank) {
-  const double side_on = 0.0;  // heading along x: the box's width along y
-  const TerrainValidityChecker without = checker(0.0), with = checker(1.5);
-  EXPECT_TRUE(without.isValid(state(2.0, 2.54).get(), side_on));
-  EXPECT_FALSE(with.isValid(state(2.0, 2.54).get(), side_on));
-  EXPECT_TRUE(with.isValid(state(2.0, 2.65).get(), side_on));
-  // Both see the shoulder above h_crit.
-  EXPECT_FALSE(without.isValid(state(2.0, 2.45).get(), side_on));
+  expectRimRigidOnlyWith(checker(0.0), checker(1.5), 2.54, 2.65, 2.45);  // the core: its shoulder
 }
 
 // Under the slab with the ground beneath it the body passes (its returns are not solid);
@@ -860,7 +855,7 @@ TEST_F(SolidCapChecker, BadSolidHeightIsRejectedByName) {
   ompl_layer::RobotBodyOptions unbounded;
   unbounded.solid_height = std::numeric_limits<double>::infinity();  // every height
   unbounded.step_height = unbounded.h_crit;
-  const TerrainValidityChecker every(si, terrain, std::make_shared<ObstacleSet>(), unbounded, map);
+  const TerrainValidityChecker every = checkerWith(unbounded);
   EXPECT_FALSE(every.isValid(state(3.0, 3.0).get(), 0.0));
   EXPECT_TRUE(every.isValid(state(1.0, 3.0).get(), 0.0));
 }
