@@ -170,6 +170,7 @@ TEST_F(BadInput, NonPositiveRadiiAndSizes) {
   expectFailure("--set robot.padding=-0.1", {"robot.padding", "must be >= 0"});
   expectFailure("--set robot.flank_reach=-0.2", {"robot.flank_reach", "must be >= 0"});
   expectFailure("--set robot.step_height=-0.15", {"robot.step_height", "must be > 0"});
+  expectFailure("--set robot.solid_height=-1", {"robot.solid_height", "must be >= 0"});
   expectFailure("--set robot.flank_height=0.3", {"robot.flank_height = '0.3'", "must be below the estimator's h_crit (0.3 m)"});
 }
 
