@@ -251,11 +251,12 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
     const auto [lower, upper] = index.cellBox(cell);
     return near_top.mayReach(lower, upper) ? body_.flank_height : std::numeric_limits<double>::infinity();
   };
-  scan(radius, body_.flank_height, flankFloor, body_.h_crit, [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
+  const auto flankPoint = [&](const Eigen::Vector3f& local, const Eigen::Vector3d& p, double h) {
     // A step's own points inside the disc were passed on by the first scan.
     if (h > body_.flank_height && h <= body_.h_crit && !rigidTop(local, h) && near_top.near(local.x(), local.y()))
       f(local, p);
-  });
+  };
+  scan(radius, body_.flank_height, flankFloor, body_.h_crit, flankPoint);
 }
 
 std::vector<Eigen::Vector3d> TerrainValidityChecker::rigidPoints(const TerrainEstimate& e) const {
