@@ -47,14 +47,13 @@ first_scene="${SOAK_FIRST_SCENE:-1}"
 [[ "$first_scene" =~ ^[0-9]+$ ]] || { echo "SOAK_FIRST_SCENE must be a whole number >= 0 (got '$first_scene')" >&2; exit 2; }
 read -r -a scene_args <<<"${SOAK_SCENE_ARGS---size 16 16 --resolution 0.05}"
 extra=() estimator_sets=()
-# Estimator overrides reach the re-estimates too (perrt estimate), and a plane_radius the
-# lattice the check points are walked on; without them the re-check would judge another estimator.
+# Estimator overrides reach the re-estimates too (perrt estimate); without them the
+# re-check would judge another estimator. The lattice the check points are walked on is
+# the plane radius the planner used (report.json's plane_radius).
 for kv in ${SOAK_SET:-}; do
   extra+=(--set "$kv")
   case "$kv" in
-    estimator.*)
-      estimator_sets+=(--set "$kv")
-      [[ "$kv" == estimator.plane_radius=* ]] && export SOAK_PLANE_RADIUS="${kv#estimator.plane_radius=}" ;;
+    estimator.*) estimator_sets+=(--set "$kv") ;;
   esac
 done
 work="$(mktemp -d)"
@@ -113,8 +112,7 @@ if not r["path_valid"]:
 c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
 start = (float(pr["start.x"]), float(pr["start.y"])); goal = (float(pr["goal.x"]), float(pr["goal.y"]))
 thr = float(pr.get("threshold", "0.3"))
-step = float(c["estimator"].get("plane_radius", "0.15")) if c.has_section("estimator") else 0.15
-step = float(os.environ.get("SOAK_PLANE_RADIUS") or step)  # a SOAK_SET override
+step = r["plane_radius"]  # the estimator's (a coarse map's floor, a SOAK_SET override), the motion resolution
 pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()

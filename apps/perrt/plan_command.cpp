@@ -262,6 +262,7 @@ int runPlan(const std::vector<std::string>& args) {
   report["time_to_first_solution_s"] = std::isfinite(stats.time_to_first_solution_s)
                                            ? nlohmann::json(stats.time_to_first_solution_s) : nlohmann::json(nullptr);
   report["estimator_fit_s"] = problem.estimator_seconds;
+  report["plane_radius"] = problem.estimator->parameters().surf.radius;  // also the motion checks' resolution
   report["iterations"] = progressNumber(*problem.planner, "iterations INTEGER");
   report["tree_size"] = data.numVertices();
   report["obstacles_found"] = problem.obstacles->size();

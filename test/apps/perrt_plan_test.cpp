@@ -1,6 +1,8 @@
 #include "run_command.h"
 #include "test_clouds.h"
 
+#include "pe_rrtstar/estimation/estimator_parameters.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -47,6 +49,7 @@ TEST_F(PerrtPlan, WritesPathReportPictureAndPly) {
                           "tree_size", "obstacles_found", "pruned_nodes"})
     EXPECT_TRUE(report.contains(key)) << key;
   EXPECT_GE(report["path_cost"].get<double>(), report["path_length"].get<double>() * 0.999);
+  EXPECT_EQ(report["plane_radius"].get<double>(), EstimatorParameters{}.surf.radius);  // the scene sets none
   ASSERT_GE(report["path"].size(), 2u);
   EXPECT_TRUE(report["path"][0].contains("tau"));
   EXPECT_NE(r.out.find("| PERRTstar | yes | yes |"), std::string::npos) << r.out;
