@@ -101,7 +101,7 @@ for ((i = 0; i < runs; ++i)); do
     echo "NO PATH: $p seed $seed: $(tail -1 "$work/log") [$truth_answer]"; failed=$((failed + 1)); continue
   fi
   verdict=$(python3 - "$out/report.json" "$work/$p/scene.cfg" "$out" <<'PY'
-import configparser, json, math, os, sys
+import configparser, json, math, sys
 r = json.load(open(sys.argv[1]))
 if not r["exact"]:
     g = r.get("goal_region") or {}
@@ -112,7 +112,7 @@ if not r["path_valid"]:
 c = configparser.ConfigParser(); c.read(sys.argv[2]); pr = c["problem"]
 start = (float(pr["start.x"]), float(pr["start.y"])); goal = (float(pr["goal.x"]), float(pr["goal.y"]))
 thr = float(pr.get("threshold", "0.3"))
-step = r["plane_radius"]  # the estimator's (a coarse map's floor, a SOAK_SET override), the motion resolution
+step = r["plane_radius"]  # the estimator's (with a SOAK_SET override), the motion resolution
 pts = [(w["x"], w["y"]) for w in r["path"]]
 if math.dist(pts[0], start) > 1e-6: print("start-mismatch"); sys.exit()
 if math.dist(pts[-1], goal) > thr + 1e-9: print("goal-missed %.3f" % math.dist(pts[-1], goal)); sys.exit()

@@ -104,7 +104,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ompl::base::SpaceInformatio
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
   if (body_.rigid_cache_capacity > 0) rigid_cache_ = std::make_unique<RigidCache>(body_.rigid_cache_capacity);
   steps_ = body_.step_height < body_.h_crit && checksBody();
-  caps_ = body_.solid_height > body_.height + body_.point_radius && checksBody();
+  caps_ = body_.solid_height > bodyTop() && checksBody();
   if (steps_ || caps_ || (body_.flank_reach > 0.0 && checksBody()))
     shape_ = std::make_unique<const ReturnShape>(map_, body_.map_resolution);
   if (steps_) requireMapSampledAtResolution(*shape_, body_);
@@ -192,7 +192,7 @@ void TerrainValidityChecker::forEachRigidPoint(const TerrainEstimate& e, double 
   const Eigen::Vector3d centre(e.x, e.y, e.support.z);
   const Eigen::Vector3d& origin = map_->origin();
   const Eigen::Vector3d local_centre = centre - origin;
-  const double top = body_.height + body_.point_radius;
+  const double top = bodyTop();
   const bool caps = checksCaps();
   const double ceiling = caps ? body_.solid_height : top;
   // The points of each cell that may stand between lowest_of_cell(cell) (no lower than

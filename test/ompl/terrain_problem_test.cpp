@@ -83,9 +83,10 @@ TEST(TerrainProblem, RobotBodyTakesTheRobotSectionAndTheEstimatorsLimits) {
   params.traversability.h_crit = 0.25;
   RobotConfig robot;
   robot.padding = 0.05;
-  EXPECT_EQ(ompl_layer::robotBody(robot, params).solid_height, 2.5);
-  EXPECT_EQ(ompl_layer::robotBody(robot, params).h_crit, 0.25);
-  EXPECT_EQ(ompl_layer::robotBody(robot, params).padding, 0.05);
+  const ompl_layer::RobotBodyOptions body = ompl_layer::robotBody(robot, params);
+  EXPECT_EQ(body.solid_height, 2.5);
+  EXPECT_EQ(body.h_crit, 0.25);
+  EXPECT_EQ(body.padding, 0.05);
   robot.solid_height = 0.0;
   EXPECT_EQ(ompl_layer::robotBody(robot, params).solid_height, 0.0);
 }

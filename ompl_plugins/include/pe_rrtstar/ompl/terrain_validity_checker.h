@@ -182,6 +182,9 @@ class TerrainValidityChecker : public ompl::base::StateValidityChecker {
   bool checkState(const ompl::base::State* state, const double* yaws, std::size_t count) const;
   /// Whether the body is checked at all: enabled, with a non-empty map.
   bool checksBody() const { return body_.enabled && map_ && !map_->empty(); }
+  /// Height above the S-Plane above which a return passes over the body unless it is a
+  /// solid cap: the body's height plus a rigid point's radius, metres.
+  double bodyTop() const { return body_.height + body_.point_radius; }
   bool bodyCollides(const TerrainEstimate& e, const double* yaws, std::size_t count) const;
   /// Whether the body at `at`, at one of `yaws`, on the S-Plane of `node` hits a rigid
   /// point, through the cache when `at` is within `reach` of the node (a state checked on
